@@ -1,0 +1,180 @@
+#include "examples/cli/scene_flags.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "symmat/io/read_mesh.h"
+#include "symmat/io/read_vtu.h"
+#include "symmat/io/write_vtu.h"
+#include "symmat/symmetry/parse_symmetry.h"
+#include "symmat/symmetry/symmetric_loads.h"
+
+DEFINE_string(scene, SYMMAT_DEFAULT_SCENE,
+              "Scene file (JSON) with the mesh, material, symmetry, fixed regions and loads. "
+              "Flags given on the command line override it.");
+DEFINE_string(mesh, "", "Tet mesh: .msh (Gmsh 2.2/4.1), .node/.ele (TetGen), .mesh (Medit), .vtu.");
+DEFINE_string(symmetry, "",
+              "reflection:px,py,pz:nx,ny,nz | cyclic:px,py,pz:ax,ay,az:n | "
+              "dihedral:px,py,pz:ax,ay,az:n:mx,my,mz");
+DEFINE_string(fix, "",
+              "Fixed regions separated by ';': box:xmin,ymin,zmin,xmax,ymax,zmax | "
+              "cylinder:px,py,pz:ax,ay,az:r | sphere:cx,cy,cz:r | slab:px,py,pz:nx,ny,nz:d");
+DEFINE_double(youngs_modulus, 1e4, "Young's modulus E of the unscaled material.");
+DEFINE_double(poisson_ratio, 0.3, "Poisson's ratio nu.");
+DEFINE_double(density, 1.0, "Mass density (lumped mass).");
+DEFINE_string(load, "scene",
+              "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED; "
+              "'all' for every named load symmetric under the group; 'scene' for the scene's loads.");
+DEFINE_string(material, "", ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
+DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
+DEFINE_string(report, "", "Output report .json.");
+DEFINE_string(vtu_encoding, "base64", "Output .vtu encoding: base64 or ascii.");
+
+namespace symmat {
+namespace cli {
+namespace {
+
+bool FlagSet(const char* name) {
+  return !gflags::GetCommandLineFlagInfoOrDie(name).is_default;
+}
+
+const VtuField* FindField(const std::vector<VtuField>& fields, const std::string& name) {
+  for (const VtuField& f : fields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* error) {
+  const int num_tets = scene->mesh.num_tets(), num_nodes = scene->mesh.num_nodes();
+  scene->stiffness_scale = Eigen::VectorXd::Ones(num_tets);
+  scene->mass_scale = Eigen::VectorXd::Ones(num_nodes);
+  if (path.empty()) return true;
+  TetMesh material_mesh;
+  std::vector<VtuField> point_data, cell_data;
+  if (!ReadVtu(path, &material_mesh, &point_data, &cell_data, error)) {
+    *error = "--material: " + *error;
+    return false;
+  }
+  if (material_mesh.num_tets() != num_tets || material_mesh.num_nodes() != num_nodes ||
+      (material_mesh.T.array() != scene->mesh.T.array()).any()) {
+    std::ostringstream msg;
+    msg << "--material=" << path << ": its mesh (" << material_mesh.num_nodes() << " nodes, "
+        << material_mesh.num_tets() << " tets) is not the input mesh (" << num_nodes << " nodes, "
+        << num_tets << " tets, same connectivity required)";
+    *error = msg.str();
+    return false;
+  }
+  const VtuField* s = FindField(cell_data, "stiffness_scale");
+  if (s == nullptr || s->values.cols() != 1) {
+    *error = "--material=" + path + ": no scalar cell data array 'stiffness_scale'";
+    return false;
+  }
+  for (int e = 0; e < num_tets; ++e) {
+    if (!(s->values(e, 0) > 0) || !std::isfinite(s->values(e, 0))) {
+      std::ostringstream msg;
+      msg << "--material=" << path << ": stiffness_scale of element " << e << " is " << s->values(e, 0)
+          << "; it must be positive and finite";
+      *error = msg.str();
+      return false;
+    }
+  }
+  scene->stiffness_scale = s->values.col(0);
+  if (const VtuField* r = FindField(point_data, "mass_scale")) {
+    if (r->values.cols() != 1 || !(r->values.array() > 0).all() || !r->values.allFinite()) {
+      *error = "--material=" + path + ": point data 'mass_scale' must be one positive finite value per node";
+      return false;
+    }
+    scene->mass_scale = r->values.col(0);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool LoadScene(LoadedScene* scene, std::string* error) {
+  SceneConfig& config = scene->config;
+  const bool scene_given = FlagSet("scene") || !(FlagSet("mesh") && FlagSet("symmetry") && FlagSet("fix"));
+  if (scene_given && !ReadSceneConfig(FLAGS_scene, &config, error)) {
+    *error = "--scene: " + *error;
+    return false;
+  }
+  if (FlagSet("mesh")) config.mesh_path = FLAGS_mesh;
+  if (FlagSet("symmetry")) config.symmetry = FLAGS_symmetry;
+  if (FlagSet("fix")) config.fix = FLAGS_fix;
+  if (FlagSet("youngs_modulus") || !scene_given) config.material.youngs_modulus = FLAGS_youngs_modulus;
+  if (FlagSet("poisson_ratio") || !scene_given) config.material.poisson_ratio = FLAGS_poisson_ratio;
+  if (FlagSet("density") || !scene_given) config.material.density = FLAGS_density;
+  if (config.name.empty()) config.name = config.mesh_path;
+
+  std::vector<std::string> notes;
+  if (!ReadMesh(config.mesh_path, &scene->mesh, &notes, error)) {
+    *error = "--mesh: " + *error;
+    return false;
+  }
+  for (const std::string& note : notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  if (!ParseSymmetry(config.symmetry, &scene->group, error)) {
+    *error = "--symmetry: " + *error;
+    return false;
+  }
+  if (!ParseFixedRegions(config.fix, &scene->fixed_regions, error)) {
+    *error = "--fix: " + *error;
+    return false;
+  }
+  std::vector<std::string> warnings;
+  scene->setup = StaticSetup::Create(scene->mesh, *scene->group, scene->fixed_regions,
+                                     config.material, &warnings, error);
+  if (!scene->setup) return false;
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return ReadMaterial(FLAGS_material, scene, error);
+}
+
+bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::vector<std::string>* names,
+                      std::string* error) {
+  names->clear();
+  if (flag == "all") {
+    *names = SymmetricLoadNames(scene.mesh, *scene.group);
+  } else if (flag == "scene") {
+    *names = scene.config.loads.empty() ? SymmetricLoadNames(scene.mesh, *scene.group) : scene.config.loads;
+  } else {
+    std::stringstream list(flag);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      if (!name.empty()) names->push_back(name);
+    }
+  }
+  if (names->empty()) {
+    *error = "--load: no load named in '" + flag + "'";
+    return false;
+  }
+  return true;
+}
+
+bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
+                std::string* error) {
+  loads->resize(3 * scene.mesh.num_nodes(), names.size());
+  for (size_t j = 0; j < names.size(); ++j) {
+    SymmetricLoad load;
+    if (!MakeSymmetricLoad(names[j], scene.mesh, *scene.group, &load, error)) {
+      *error = "--load: " + *error;
+      return false;
+    }
+    loads->col(j) = DiscretizeLoad(scene.mesh, load.density, scene.setup->nodal_volumes());
+  }
+  return true;
+}
+
+bool ParseEncoding(const std::string& flag, VtuEncoding* encoding, std::string* error) {
+  if (flag == "base64") {
+    *encoding = VtuEncoding::kBase64;
+  } else if (flag == "ascii") {
+    *encoding = VtuEncoding::kAscii;
+  } else {
+    *error = "--vtu_encoding: expected base64 or ascii, got '" + flag + "'";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace cli
+}  // namespace symmat

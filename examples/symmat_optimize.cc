@@ -1,0 +1,208 @@
+// symmat_optimize: per-element Young's modulus scales that make a mesh answer symmetric loads
+// symmetrically.
+//
+// Minimizes  F(s)/F(1) + w_r R(s)  over  s_min <= s_e <= s_max  from s = 1 (METHOD.md section 6),
+// where F sums the asymmetry of the static responses to N training forces, the lowest symmetric
+// modes of the mesh (section 5), and R keeps s near 1. Reports the asymmetry before and after on
+// the scene's named loads and on --num_held_out random smooth symmetric loads that training never
+// saw, and writes the material (cell data stiffness_scale) for any FEM code to use.
+//
+//   symmat_optimize                               # the built-in cuboid scene
+//   symmat_optimize --scene=scenes/fan_2k.json --output=fan.vtu --report=fan.json
+//   symmat_optimize --solver=trust_region --scene=scenes/cuboid_1k.json
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include "examples/cli/report.h"
+#include "examples/cli/scene_flags.h"
+#include "symmat/solver/optimize_stiffness.h"
+
+DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
+DEFINE_double(weight_reg, 0.1, "Weight w_r of the regularizer R(s) = sum vol_e (s_e - 1)^2 / V.");
+DEFINE_double(s_min, 0.01, "Lower bound of the stiffness scale.");
+DEFINE_double(s_max, 1.0, "Upper bound of the stiffness scale (>= 1: the start s = 1 must be feasible).");
+DEFINE_string(solver, "lbfgsb",
+              "Options are: lbfgsb (bounded L-BFGS-B with a diagonal preconditioner, any size), "
+              "trust_region (Ceres Levenberg-Marquardt with bounds, small scenes).");
+DEFINE_int32(max_iterations, 500, "Iteration limit.");
+DEFINE_double(tolerance, 1e-7, "Tolerance on the objective change, the step and the projected gradient.");
+DEFINE_string(samples, "volume",
+              "Training samples. Options are: volume (every node of the fundamental domain), "
+              "boundary (its boundary nodes, as in the paper), mesh (every node of the mesh).");
+DEFINE_string(force_model, "density",
+              "Training forces. Options are: density (mode read as a force density, f = W_v z), "
+              "nodal (mode used as nodal forces, as in the paper).");
+DEFINE_string(force_weights, "eigenvalue",
+              "Weights of the training forces. Options are: relative (each force's asymmetry "
+              "relative to its displacement counts alike), eigenvalue (1/lambda, the paper).");
+DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
+DEFINE_string(train_on_loads, "scene",
+              "Train on the named loads beside the modes. Options are: scene (the scene file's "
+              "train_on_loads), true, false.");
+DEFINE_int32(num_held_out, 20, "Random smooth symmetric loads (seeds 1001...) for the held-out report.");
+DEFINE_bool(progress, true, "Print one line per iteration.");
+
+namespace {
+
+using namespace symmat;
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "symmat_optimize: error: %s\n", message.c_str());
+  return 1;
+}
+
+bool ParseOptions(const cli::LoadedScene& scene, StiffnessOptimizationOptions* options, std::string* error) {
+  options->training.num_forces = FLAGS_num_forces;
+  options->weight_reg = FLAGS_weight_reg;
+  options->s_min = FLAGS_s_min;
+  options->s_max = FLAGS_s_max;
+  options->max_iterations = FLAGS_max_iterations;
+  options->tolerance = FLAGS_tolerance;
+  options->precondition = FLAGS_precondition;
+  options->progress = FLAGS_progress;
+  if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
+  if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
+  if (!(FLAGS_s_min > 0) || !(FLAGS_s_min <= FLAGS_s_max)) {
+    return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " + std::to_string(FLAGS_s_min) +
+                    " and " + std::to_string(FLAGS_s_max) + ")", false;
+  }
+  if (FLAGS_solver == "lbfgsb") {
+    options->solver = StiffnessSolver::kLbfgsb;
+  } else if (FLAGS_solver == "trust_region") {
+    options->solver = StiffnessSolver::kTrustRegion;
+  } else {
+    return *error = "--solver: expected lbfgsb or trust_region, got '" + FLAGS_solver + "'", false;
+  }
+  if (FLAGS_samples == "volume") {
+    options->samples = TrainingSamples::kDomainVolume;
+  } else if (FLAGS_samples == "boundary") {
+    options->samples = TrainingSamples::kDomainBoundary;
+  } else if (FLAGS_samples == "mesh") {
+    options->samples = TrainingSamples::kWholeMesh;
+  } else {
+    return *error = "--samples: expected volume, boundary or mesh, got '" + FLAGS_samples + "'", false;
+  }
+  if (FLAGS_force_model == "density") {
+    options->training.model = ForceModel::kDensity;
+  } else if (FLAGS_force_model == "nodal") {
+    options->training.model = ForceModel::kNodal;
+  } else {
+    return *error = "--force_model: expected density or nodal, got '" + FLAGS_force_model + "'", false;
+  }
+  if (FLAGS_force_weights == "relative") {
+    options->weighting = ForceWeighting::kRelative;
+  } else if (FLAGS_force_weights == "eigenvalue") {
+    options->weighting = ForceWeighting::kInverseEigenvalue;
+  } else {
+    return *error = "--force_weights: expected relative or eigenvalue, got '" + FLAGS_force_weights + "'", false;
+  }
+  if (FLAGS_train_on_loads != "scene" && FLAGS_train_on_loads != "true" && FLAGS_train_on_loads != "false") {
+    return *error = "--train_on_loads: expected scene, true or false", false;
+  }
+  if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
+  (void)scene;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage("Optimizes per-element stiffness scales for symmetric static behaviour.\n"
+                          "Usage: symmat_optimize [--scene=FILE.json] [flags of symmat_eval] "
+                          "[--num_forces=40] [--solver=lbfgsb] [--output=OUT.vtu] [--report=OUT.json]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "'");
+  std::string error;
+  cli::LoadedScene scene;
+  StiffnessOptimizationOptions options;
+  if (!cli::LoadScene(&scene, &error) || !ParseOptions(scene, &options, &error)) return Fail(error);
+
+  // Named loads (the scene's) and held-out random loads, evaluated before and after.
+  std::vector<std::string> names;
+  if (!cli::ResolveLoadNames(scene, FLAGS_load, &names, &error)) return Fail(error);
+  const size_t num_named = names.size();
+  for (int k = 0; k < FLAGS_num_held_out; ++k) names.push_back("random:" + std::to_string(1001 + k));
+  Eigen::MatrixXd loads;
+  if (!cli::BuildLoads(scene, names, &loads, &error)) return Fail(error);
+  const bool train_on_loads = FLAGS_train_on_loads == "scene" ? scene.config.train_on_loads
+                                                              : FLAGS_train_on_loads == "true";
+  if (train_on_loads) options.known_loads = loads.leftCols(num_named);
+
+  const StaticSetup& setup = *scene.setup;
+  std::printf("symmat_optimize: %s: %d nodes, %d tets, %s, %d fixed nodes, %d free dofs\n",
+              scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(),
+              scene.group->Name().c_str(), setup.num_fixed_nodes(), setup.dofs().num_free());
+  std::vector<LoadEvaluation> before, after;
+  if (!EvaluateLoads(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &before, &error)) return Fail(error);
+
+  StiffnessOptimizationResult result;
+  if (!OptimizeStiffness(setup, options, &result, &error)) return Fail(error);
+  std::printf("training: %d forces in %.2f s (kernel residual %.1e); optimization: %d iterations in %.2f s\n",
+              static_cast<int>(result.training.F.cols()), result.training_seconds,
+              result.training.max_kernel_residual, result.summary.iterations, result.optimization_seconds);
+  std::printf("solver: %s\n", result.summary.message.c_str());
+  if (!result.summary.success) std::fprintf(stderr, "warning: the solver stopped early; the best material found is kept\n");
+  std::printf("objective %.4e -> %.4e (asymmetry F/F(1) = %.4e, R = %.4e); s in [%.4f, %.4f]\n",
+              result.summary.initial_objective, result.summary.final_objective, result.final_asymmetry,
+              result.final_regularizer, result.s.minCoeff(), result.s.maxCoeff());
+  if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
+
+  nlohmann::json report = {{"scene", cli::SceneToJson(scene)}};
+  report["training_seconds"] = result.training_seconds;
+  report["optimization_seconds"] = result.optimization_seconds;
+  report["iterations"] = result.summary.iterations;
+  report["evaluations"] = result.summary.evaluations;
+  report["objective_history"] = result.summary.objective_history;
+  report["solver"] = {{"name", FLAGS_solver}, {"message", result.summary.message},
+                      {"success", result.summary.success}, {"factor_nnz", result.factor_nnz}};
+  report["training"] = {{"num_forces", result.training.F.cols()}, {"samples", FLAGS_samples},
+                        {"force_model", FLAGS_force_model}, {"train_on_loads", train_on_loads},
+                        {"kernel_residual", result.training.max_kernel_residual},
+                        {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),
+                                                            result.training.eigenvalues.data() + result.training.eigenvalues.size())}};
+  report["stiffness_scale"] = {{"min", result.s.minCoeff()}, {"max", result.s.maxCoeff()},
+                               {"mean", result.s.mean()}};
+  std::vector<double> ratios, held_out_ratios;
+  std::printf("%-14s %12s %12s %9s   %12s %12s\n", "load", "l2_rel before", "l2_rel after", "ratio",
+              "mean_rel bef", "mean_rel aft");
+  for (size_t j = 0; j < names.size(); ++j) {
+    const double ratio = before[j].boundary.l2_rel / std::max(after[j].boundary.l2_rel, 1e-300);
+    ratios.push_back(ratio);
+    if (j >= num_named) held_out_ratios.push_back(ratio);
+    std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e\n", names[j].c_str(), before[j].boundary.l2_rel,
+                after[j].boundary.l2_rel, ratio, before[j].boundary.mean_rel, after[j].boundary.mean_rel);
+    report["loads"][names[j]] = {{"held_out", j >= num_named || !train_on_loads},
+                                 {"before", cli::EvaluationToJson(before[j])},
+                                 {"after", cli::EvaluationToJson(after[j])},
+                                 {"l2_rel_reduction", ratio}};
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  const double worst = ratios.empty() ? 0.0 : *std::min_element(ratios.begin(), ratios.end());
+  report["summary"] = {{"median_l2_rel_reduction", median(ratios)},
+                       {"median_l2_rel_reduction_held_out_random", median(held_out_ratios)},
+                       {"worst_l2_rel_reduction", worst}};
+  std::printf("median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx\n", median(ratios),
+              median(held_out_ratios), worst);
+
+  if (!FLAGS_output.empty()) {
+    if (!cli::WriteResultVtu(FLAGS_output, scene, result.s, nullptr, names, after, &error)) {
+      return Fail("--output: " + error);
+    }
+    std::printf("wrote %s\n", FLAGS_output.c_str());
+  }
+  if (!FLAGS_report.empty()) {
+    if (!cli::WriteJson(FLAGS_report, report, &error)) return Fail("--report: " + error);
+    std::printf("wrote %s\n", FLAGS_report.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,2 @@
+# Sources of symmat/dynamics.
+target_sources(symmat PRIVATE)

@@ -1,0 +1,8 @@
+# Sources of symmat/energy: training forces, the asymmetry energy with its adjoint gradient, the
+# regularizer, and their Ceres forms.
+target_sources(symmat PRIVATE
+  asymmetry_energy.cc
+  asymmetry_residual.cc
+  regularizer.cc
+  static_objective.cc
+  training_forces.cc)

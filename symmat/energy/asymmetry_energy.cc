@@ -1,0 +1,156 @@
+#include "symmat/energy/asymmetry_energy.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace symmat {
+namespace {
+
+// Copies the element's 12 dof columns of Xt (N by num_free, the transpose of a free-dof block)
+// into local (N by 12); fixed dofs give zero columns.
+void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs, Eigen::MatrixXd* local) {
+  for (int a = 0; a < 12; ++a) {
+    if (dofs[a] >= 0) {
+      local->col(a) = Xt.col(dofs[a]);
+    } else {
+      local->col(a).setZero();
+    }
+  }
+}
+
+}  // namespace
+
+AsymmetryEnergy::AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* assembler,
+                                 const Eigen::SparseMatrix<double>& S_free,
+                                 const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
+                                 const Eigen::VectorXd& weights)
+    : assembler_(assembler), S_(S_free), St_(S_free.transpose()), row_weights_(row_weights),
+      F_(forces), weights_(weights) {
+  const DofMap& dofs = assembler_->dofs();
+  element_dofs_.resize(mesh.num_tets());
+  for (int e = 0; e < mesh.num_tets(); ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) element_dofs_[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
+}
+
+bool AsymmetryEnergy::Initialize(std::string* error) {
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(num_tets());
+  assembler_->Assemble(ones, &K_);
+  if (!cholesky_.Analyze(K_, error)) return false;
+  if (!SolveDisplacements(ones, error)) return false;
+  reference_ = UnnormalizedValue();
+  if (!(reference_ > 0) || !std::isfinite(reference_)) {
+    std::ostringstream msg;
+    msg << "the training forces give no asymmetry at s = 1 (F(1) = " << reference_
+        << "): the mesh is already symmetric or the forces miss the sampled region";
+    *error = msg.str();
+    return false;
+  }
+  return true;
+}
+
+bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* error) {
+  assembler_->Assemble(s, &K_);
+  if (!cholesky_.Factorize(K_, error)) return false;
+  if (!cholesky_.Solve(F_, &U_, error)) return false;
+  SU_ = S_ * U_;
+  return true;
+}
+
+double AsymmetryEnergy::UnnormalizedValue() const {
+  return (row_weights_.asDiagonal() * SU_.cwiseAbs2()).colwise().sum().dot(weights_);
+}
+
+bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient,
+                               std::string* error) {
+  if (!SolveDisplacements(s, error)) return false;
+  *value = UnnormalizedValue() / reference_;
+  if (!std::isfinite(*value)) {
+    *error = "the asymmetry energy is not finite";
+    return false;
+  }
+  if (gradient == nullptr) return true;
+  // Adjoints: K lambda_i = S^T W S u_i, weighted by w_i up front.
+  Eigen::MatrixXd L;
+  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * weights_.asDiagonal()), &L, error)) return false;
+  gradient->resize(element_dofs_.size());
+  const double scale = -2.0 / reference_;
+  const Eigen::MatrixXd Ut = U_.transpose(), Lt = L.transpose();
+  // dF/ds_e = scale * sum_i lambda_{i,e}^T K_e u_{i,e} = scale * sum(K_e .* (Lambda_e^T U_e)).
+#pragma omp parallel
+  {
+    Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);
+#pragma omp for schedule(static)
+    for (int e = 0; e < static_cast<int>(element_dofs_.size()); ++e) {
+      GatherElement(Ut, element_dofs_[e], &Ue);
+      GatherElement(Lt, element_dofs_[e], &Le);
+      const Eigen::Matrix<double, 12, 12> LU = Le.transpose() * Ue;
+      (*gradient)[e] = scale * assembler_->element_stiffness(e).cwiseProduct(LU).sum();
+    }
+  }
+  return true;
+}
+
+bool AsymmetryEnergy::GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_probes, unsigned seed,
+                                          Eigen::VectorXd* diagonal, std::string* error) {
+  if (!SolveDisplacements(s, error)) return false;
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution coin(0.5);
+  Eigen::MatrixXd V(S_.rows(), num_probes);
+  for (int j = 0; j < num_probes; ++j)
+    for (int r = 0; r < V.rows(); ++r) V(r, j) = coin(rng) ? 1.0 : -1.0;
+  // J_i column e = -sqrt(w_i / F1) W^{1/2} S K^{-1} K_e u_i, so for a probe v,
+  // (J_i^T v)_e = -sqrt(w_i / F1) y^T K_e u_i with K y = S^T W^{1/2} v.
+  Eigen::MatrixXd Y;
+  if (!cholesky_.Solve(St_ * (row_weights_.cwiseSqrt().asDiagonal() * V), &Y, error)) return false;
+  const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
+  diagonal->resize(element_dofs_.size());
+  const Eigen::MatrixXd Ut = U_.transpose(), Yt = Y.transpose();
+#pragma omp parallel
+  {
+    Eigen::MatrixXd Ue(Ut.rows(), 12), Ye(Yt.rows(), 12);
+#pragma omp for schedule(static)
+    for (int e = 0; e < static_cast<int>(element_dofs_.size()); ++e) {
+      GatherElement(Ut, element_dofs_[e], &Ue);
+      GatherElement(Yt, element_dofs_[e], &Ye);
+      // probes by N: entry (p, i) = y_p^T K_e u_i on the element.
+      const Eigen::MatrixXd P = Ye * assembler_->element_stiffness(e) * Ue.transpose();
+      (*diagonal)[e] = 2.0 * (P * c.asDiagonal()).squaredNorm() / num_probes;
+    }
+  }
+  return true;
+}
+
+bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residuals,
+                                        double* jacobian, std::string* error) {
+  if (!SolveDisplacements(s, error)) return false;
+  const int rows = static_cast<int>(S_.rows()), N = static_cast<int>(F_.cols());
+  const int num_tets = static_cast<int>(element_dofs_.size());
+  const Eigen::VectorXd sqrt_w = row_weights_.cwiseSqrt();
+  const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
+  Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) = sqrt_w.asDiagonal() * SU_ * c.asDiagonal();
+  if (jacobian == nullptr) return true;
+  // B = K^{-1} S^T W^{1/2}: one solve per row of S.
+  Eigen::MatrixXd B;
+  const Eigen::SparseMatrix<double> rhs = St_ * sqrt_w.asDiagonal();
+  if (!cholesky_.Solve(Eigen::MatrixXd(rhs), &B, error)) return false;
+  // Row-major (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
+      jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
+  const Eigen::MatrixXd Ut = U_.transpose(), Bt = B.transpose();
+#pragma omp parallel
+  {
+    Eigen::MatrixXd Ue(Ut.rows(), 12), Be(Bt.rows(), 12);
+#pragma omp for schedule(static)
+    for (int e = 0; e < num_tets; ++e) {
+      GatherElement(Ut, element_dofs_[e], &Ue);
+      GatherElement(Bt, element_dofs_[e], &Be);
+      const Eigen::MatrixXd column = Be * assembler_->element_stiffness(e) * Ue.transpose();  // rows x N
+      for (int i = 0; i < N; ++i) J.col(e).segment(static_cast<Eigen::Index>(i) * rows, rows) = -c[i] * column.col(i);
+    }
+  }
+  return true;
+}
+
+}  // namespace symmat

@@ -1,0 +1,81 @@
+// The static asymmetry energy and its adjoint gradient (METHOD.md section 6, paper eq. 26 and
+// Appendix A):
+//
+//   F(s) = sum_i w_i |W^{1/2} S u_i(s)|^2,   K(s) u_i = f_i,   K(s) = sum_e s_e K_e
+//   dF/ds_e = -2 sum_i w_i lambda_{i,e}^T K_e u_{i,e},   K(s) lambda_i = S^T W S u_i
+//
+// Evaluate() returns F(s) / F(1), so the value is 1 at the start and does not depend on the
+// units of length, modulus or force. One evaluation is one numeric factorization (the symbolic
+// analysis is done once, in the constructor), one block solve for all forces, one for all
+// adjoints, and an element-parallel gather.
+#ifndef SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
+#define SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "symmat/fem/sparse_cholesky.h"
+#include "symmat/fem/stiffness_assembler.h"
+
+namespace symmat {
+
+class AsymmetryEnergy {
+ public:
+  // mesh: the tets the assembler was built on; assembler: outlives this object. S_free: S on
+  // the free dofs; row_weights: W. forces: num_free by N; weights: N force weights w_i.
+  AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* assembler,
+                  const Eigen::SparseMatrix<double>& S_free,
+                  const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
+                  const Eigen::VectorXd& weights);
+
+  // Must succeed once before Evaluate(): symbolic analysis and F(1).
+  bool Initialize(std::string* error);
+
+  // value = F(s) / F(1); gradient (if not null) = its derivative, #T entries. False with a
+  // message when K(s) is not positive definite or a value is not finite.
+  bool Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient, std::string* error);
+
+  // Displacements U (num_free by N) of the last Evaluate().
+  const Eigen::MatrixXd& displacements() const { return U_; }
+
+  // The diagonal of the Gauss-Newton Hessian of F(s)/F(1) at s (Appendix B), estimated with
+  // num_probes Rademacher probes: diag(2 J^T J) with E[(J^T v)^2] = diag(J^T J). One block solve
+  // with num_probes right-hand sides.
+  bool GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_probes, unsigned seed,
+                           Eigen::VectorXd* diagonal, std::string* error);
+
+  // Residuals r_i = sqrt(w_i / F(1)) W^{1/2} S u_i(s), stacked (N rows(S)), and, if jacobian is
+  // not null, their dense Jacobian (N rows(S) by #T, row-major as Ceres wants it). The Jacobian
+  // costs rows(S) extra solves: for small scenes only.
+  bool EvaluateResiduals(const Eigen::VectorXd& s, double* residuals, double* jacobian, std::string* error);
+
+  double reference_value() const { return reference_; }  // F(1)
+  int num_tets() const { return assembler_->num_tets(); }
+  int num_residuals() const { return static_cast<int>(S_.rows() * F_.cols()); }
+  int64_t factor_nnz() const { return cholesky_.factor_nnz(); }
+
+ private:
+  bool SolveDisplacements(const Eigen::VectorXd& s, std::string* error);
+  double UnnormalizedValue() const;
+
+  const StiffnessAssembler* assembler_;
+  Eigen::SparseMatrix<double> S_;
+  Eigen::SparseMatrix<double> St_;  // S^T, kept for the adjoint right-hand sides
+  Eigen::VectorXd row_weights_;
+  Eigen::MatrixXd F_;
+  Eigen::VectorXd weights_;
+  std::vector<std::array<int, 12>> element_dofs_;  // free index of each element dof, -1 if fixed
+  Eigen::SparseMatrix<double> K_;
+  SparseCholesky cholesky_;
+  Eigen::MatrixXd U_, SU_;
+  double reference_ = 0;
+};
+
+}  // namespace symmat
+
+#endif  // SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_

@@ -1,0 +1,10 @@
+# Sources of symmat/fem: element geometry and stiffness, dof numbering, assembly, nodal weights,
+# Dirichlet regions and the CHOLMOD wrapper.
+target_sources(symmat PRIVATE
+  dof_map.cc
+  element_stiffness.cc
+  fixed_regions.cc
+  nodal_weights.cc
+  sparse_cholesky.cc
+  stiffness_assembler.cc
+  tet_geometry.cc)

@@ -1,0 +1,217 @@
+#include "symmat/fem/sparse_cholesky.h"
+
+#include <cholmod.h>
+#include <glog/logging.h>
+
+namespace symmat {
+namespace {
+
+// CHOLMOD's error handler has no user pointer: messages go to the sink of the current thread,
+// which each SparseCholesky call installs for its duration.
+thread_local std::string* t_cholmod_messages = nullptr;
+
+void RecordCholmodMessage(int status, const char* file, int line, const char* message) {
+  if (t_cholmod_messages == nullptr) return;
+  if (!t_cholmod_messages->empty()) *t_cholmod_messages += "; ";
+  *t_cholmod_messages += std::string("CHOLMOD ") + (status < 0 ? "error " : "warning ") +
+                         std::to_string(status) + " (" + file + ":" + std::to_string(line) +
+                         "): " + message;
+}
+
+class ScopedMessageSink {
+ public:
+  explicit ScopedMessageSink(std::string* sink) : previous_(t_cholmod_messages) {
+    sink->clear();
+    t_cholmod_messages = sink;
+  }
+  ~ScopedMessageSink() { t_cholmod_messages = previous_; }
+
+ private:
+  std::string* previous_;
+};
+
+// A view of the lower triangle of an Eigen matrix; CHOLMOD does not write to an input matrix.
+cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
+  CHECK_EQ(lower.rows(), lower.cols()) << "SparseCholesky needs a square matrix";
+  CHECK(lower.isCompressed()) << "SparseCholesky needs a compressed matrix";
+  cholmod_sparse A = {};
+  A.nrow = lower.rows();
+  A.ncol = lower.cols();
+  A.nzmax = lower.nonZeros();
+  A.p = const_cast<int*>(lower.outerIndexPtr());
+  A.i = const_cast<int*>(lower.innerIndexPtr());
+  A.x = const_cast<double*>(lower.valuePtr());
+  A.stype = -1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
+cholmod_dense ViewDense(const Eigen::MatrixXd& B) {
+  cholmod_dense D = {};
+  D.nrow = B.rows();
+  D.ncol = B.cols();
+  D.nzmax = B.size();
+  D.d = B.rows();
+  D.x = const_cast<double*>(B.data());
+  D.xtype = CHOLMOD_REAL;
+  D.dtype = CHOLMOD_DOUBLE;
+  return D;
+}
+
+}  // namespace
+
+struct SparseCholesky::Impl {
+  cholmod_common common;
+  cholmod_factor* factor = nullptr;
+  int n = -1;
+  int64_t nnz = -1;
+  bool factorized = false;
+  int64_t factor_nnz = 0;
+  double factor_flops = 0.0;
+  // Messages CHOLMOD reported during the current call.
+  std::string messages;
+
+  void FreeFactor() {
+    if (factor != nullptr) cholmod_free_factor(&factor, &common);
+    factorized = false;
+  }
+};
+
+SparseCholesky::SparseCholesky() : SparseCholesky(Options()) {}
+
+SparseCholesky::SparseCholesky(const Options& options) : impl_(new Impl) {
+  cholmod_common& c = impl_->common;
+  cholmod_start(&c);
+  c.print = 0;
+  c.error_handler = RecordCholmodMessage;
+  c.supernodal = options.supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+  // LL' also for simplicial factors, so that an indefinite matrix is always detected.
+  c.final_ll = 1;
+  c.quick_return_if_not_posdef = 1;
+  for (int k = 0; k < 3; ++k) {
+    CHECK_GE(options.nrelax[k], 0);
+    c.nrelax[k] = options.nrelax[k];
+  }
+  if (options.use_metis) {
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_METIS;
+    c.postorder = 1;
+  }
+}
+
+SparseCholesky::~SparseCholesky() {
+  impl_->FreeFactor();
+  cholmod_finish(&impl_->common);
+}
+
+bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::string* error) {
+  CHECK(error != nullptr);
+  ScopedMessageSink sink(&impl_->messages);
+  impl_->FreeFactor();
+  impl_->n = -1;
+  cholmod_sparse A = ViewLower(lower);
+  impl_->factor = cholmod_analyze(&A, &impl_->common);
+  if (impl_->factor == nullptr || impl_->common.status < CHOLMOD_OK) {
+    *error = "symbolic analysis failed: " + impl_->messages;
+    impl_->FreeFactor();
+    return false;
+  }
+  impl_->n = static_cast<int>(lower.rows());
+  impl_->nnz = lower.nonZeros();
+  impl_->factor_nnz = static_cast<int64_t>(impl_->common.lnz);
+  impl_->factor_flops = impl_->common.fl;
+  return true;
+}
+
+bool SparseCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error) {
+  CHECK(error != nullptr);
+  CHECK(impl_->factor != nullptr) << "Factorize() before a successful Analyze()";
+  CHECK_EQ(lower.rows(), impl_->n) << "Factorize() with a pattern other than the analyzed one";
+  CHECK_EQ(lower.nonZeros(), impl_->nnz)
+      << "Factorize() with a pattern other than the analyzed one";
+  ScopedMessageSink sink(&impl_->messages);
+  impl_->factorized = false;
+  cholmod_sparse A = ViewLower(lower);
+  const int ok = cholmod_factorize(&A, impl_->factor, &impl_->common);
+  const cholmod_factor* L = impl_->factor;
+  if (impl_->common.status == CHOLMOD_NOT_POSDEF || (ok && L->minor < L->n)) {
+    const int column = static_cast<int>(L->minor);
+    const int* perm = static_cast<const int*>(L->Perm);
+    *error = "matrix is not positive definite: the factorization broke down at column " +
+             std::to_string(column) + " of " + std::to_string(impl_->n) +
+             " in the fill-reducing order";
+    if (perm != nullptr && column < impl_->n) {
+      *error += " (input row/column " + std::to_string(perm[column]) + ")";
+    }
+    return false;
+  }
+  if (!ok || impl_->common.status < CHOLMOD_OK) {
+    *error = "numeric factorization failed: " + impl_->messages;
+    return false;
+  }
+  impl_->factorized = true;
+  return true;
+}
+
+bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const {
+  CHECK(X != nullptr);
+  CHECK(error != nullptr);
+  CHECK(impl_->factorized) << "Solve() without a successful Factorize()";
+  CHECK_EQ(B.rows(), impl_->n);
+  if (B.cols() == 0) {
+    X->resize(B.rows(), 0);
+    return true;
+  }
+  ScopedMessageSink sink(&impl_->messages);
+  cholmod_dense b = ViewDense(B);
+  cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &impl_->common);
+  if (x == nullptr || impl_->common.status < CHOLMOD_OK) {
+    *error = "solve failed: " + impl_->messages;
+    if (x != nullptr) cholmod_free_dense(&x, &impl_->common);
+    return false;
+  }
+  *X = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
+      static_cast<const double*>(x->x), B.rows(), B.cols(), Eigen::OuterStride<>(x->d));
+  cholmod_free_dense(&x, &impl_->common);
+  return true;
+}
+
+bool SparseCholesky::SolveInPlace(Eigen::MatrixXd* BX, std::string* error) const {
+  CHECK(BX != nullptr);
+  Eigen::MatrixXd X;
+  if (!Solve(*BX, &X, error)) return false;
+  BX->swap(X);
+  return true;
+}
+
+int SparseCholesky::num_rows() const { return impl_->n; }
+int64_t SparseCholesky::factor_nnz() const { return impl_->factor_nnz; }
+double SparseCholesky::factor_flops() const { return impl_->factor_flops; }
+std::string SparseCholesky::ordering() const {
+  if (impl_->factor == nullptr) return "none";
+  switch (impl_->factor->ordering) {
+    case CHOLMOD_NATURAL:
+      return "natural";
+    case CHOLMOD_GIVEN:
+      return "given";
+    case CHOLMOD_AMD:
+      return "AMD";
+    case CHOLMOD_METIS:
+      return "METIS";
+    case CHOLMOD_NESDIS:
+      return "NESDIS";
+    case CHOLMOD_COLAMD:
+      return "COLAMD";
+    case CHOLMOD_POSTORDERED:
+      return "postordered natural";
+  }
+  return "unknown";
+}
+
+bool SparseCholesky::is_factorized() const { return impl_->factorized; }
+
+}  // namespace symmat

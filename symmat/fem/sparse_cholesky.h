@@ -1,0 +1,80 @@
+// Sparse Cholesky factorization K = L L^T of a symmetric positive definite matrix given by its
+// lower triangle, through CHOLMOD: the solver behind every K(s) u = f of the optimizer (METHOD.md
+// sections 6 and 10).
+//
+// Use it as the optimizer does: Analyze() once for the sparsity pattern (fill-reducing ordering
+// and symbolic factorization), then Factorize() for every new set of values with that same
+// pattern, then Solve() for all right-hand sides at once. The defaults are the measured choices
+// of METHOD.md section 10: METIS ordering forced (CHOLMOD's own choice is AMD up to about 20k
+// tets, with 1.2-2.4x more fill and flops), supernodal forced, supernode merging nrelax =
+// 16, 64, 128. The speed depends on the BLAS that libcholmod resolves to (OpenBLAS expected).
+//
+// The matrix is read in place (a cholmod_sparse view of the Eigen arrays, int indices, no copy);
+// only its lower triangle is used. CHOLMOD prints nothing: its errors and warnings are collected
+// and returned in the error string. Each instance has its own cholmod_common; an instance is not
+// thread-safe (Solve() updates CHOLMOD's workspace), use one per thread.
+#ifndef SYMMAT_FEM_SPARSE_CHOLESKY_H_
+#define SYMMAT_FEM_SPARSE_CHOLESKY_H_
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace symmat {
+
+class SparseCholesky {
+ public:
+  struct Options {
+    // Force METIS nested dissection; false leaves the ordering to CHOLMOD (AMD, maybe METIS).
+    bool use_metis = true;
+    // Force a supernodal factorization; false forces a simplicial one.
+    bool supernodal = true;
+    // CHOLMOD's Common->nrelax: supernode sizes below which supernodes are merged.
+    std::array<int, 3> nrelax = {16, 64, 128};
+  };
+
+  SparseCholesky();
+  explicit SparseCholesky(const Options& options);
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  // Symbolic analysis of the pattern of lower (n x n, compressed, column-major; entries above
+  // the diagonal are ignored). Discards any previous factorization. Returns false with *error
+  // if CHOLMOD fails (out of memory, ordering not available).
+  bool Analyze(const Eigen::SparseMatrix<double>& lower, std::string* error);
+
+  // Numeric factorization of lower, which must have the analyzed pattern. Returns false with
+  // *error naming the column where it broke down if the matrix is not positive definite; the
+  // instance then holds no usable factorization until a later Factorize() succeeds.
+  bool Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error);
+
+  // X = K^{-1} B for n x k right-hand sides, all columns in one cholmod_solve call. Needs a
+  // successful Factorize().
+  bool Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const;
+
+  // BX <- K^{-1} BX.
+  bool SolveInPlace(Eigen::MatrixXd* BX, std::string* error) const;
+
+  // n, or -1 before Analyze().
+  int num_rows() const;
+  // nnz(L) and the flop count of one numeric factorization, from the symbolic analysis.
+  int64_t factor_nnz() const;
+  double factor_flops() const;
+  // The fill-reducing ordering the analysis used: "METIS", "AMD", "NESDIS", "natural", ...
+  // ("none" before Analyze()).
+  std::string ordering() const;
+  // Whether the last Factorize() succeeded.
+  bool is_factorized() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace symmat
+
+#endif  // SYMMAT_FEM_SPARSE_CHOLESKY_H_

@@ -1,0 +1,70 @@
+// Assembly of the scaled global stiffness K(s) = sum_e s_e K_e (METHOD.md sections 2 and 6),
+// restricted to the free dofs of a DofMap, for an optimizer that re-assembles it at every
+// iterate s while the sparsity pattern never changes.
+//
+// The element matrices K_e are computed once, in parallel, and kept (144 doubles per tet). The
+// first Assemble() sets the pattern of K; later calls recognise the pattern and only overwrite
+// the values through a scatter map precomputed per element (for each local entry, its index
+// in valuePtr()), in O(nnz(K) + 78 #T) time. K is stored as its LOWER triangle (row >= col in
+// free numbering), column-major and compressed, which is what SparseCholesky takes; every
+// column holds its diagonal entry first. Accumulation is serial in element order, so equal
+// inputs give bit-identical values. Measured (benchmarks/bm_fem.cc, 2 cores): 0.06 / 0.37 /
+// 3.3 ms at 1k / 5k / 20k tets, against 3 / 24 / 220 ms for the numeric factorization, so a
+// parallel accumulation is not worth its complexity. Memory: about 1.5 kB per tet.
+#ifndef SYMMAT_FEM_STIFFNESS_ASSEMBLER_H_
+#define SYMMAT_FEM_STIFFNESS_ASSEMBLER_H_
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <vector>
+
+#include "symmat/fem/dof_map.h"
+#include "symmat/mesh/tet_mesh.h"
+
+namespace symmat {
+
+class StiffnessAssembler {
+ public:
+  // mesh: the tets (copied only for their element matrices; the mesh need not outlive this).
+  // dofs: free numbering of the 3 #V nodal dofs (kept by value). youngs_modulus E0 > 0 and
+  // poisson_ratio nu in (-1, 0.5) of the unscaled material.
+  StiffnessAssembler(const TetMesh& mesh, const DofMap& dofs, double youngs_modulus,
+                     double poisson_ratio);
+
+  // K = sum_e s_e K_e over free dofs, lower triangle only. s: #T element scales (unitless).
+  // K: num_free() x num_free(); reset to the pattern unless it already has it.
+  void Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<double>* K) const;
+
+  // K += diag(d_free), e.g. to form M + h^2 K (METHOD.md section 7). d_free: num_free()
+  // entries. K must have been produced by Assemble() of this assembler.
+  void AddDiagonal(const Eigen::VectorXd& d_free, Eigen::SparseMatrix<double>* K) const;
+
+  // The unscaled 12x12 K_e of tet e, node-major dofs of its nodes mesh.T.row(e).
+  const Eigen::Matrix<double, 12, 12>& element_stiffness(int e) const;
+
+  int num_tets() const { return static_cast<int>(element_stiffness_.size()); }
+  int num_free() const { return dofs_.num_free(); }
+  const DofMap& dofs() const { return dofs_; }
+  // nnz of the lower-triangular K.
+  int num_nonzeros() const { return static_cast<int>(pattern_inner_.size()); }
+
+ private:
+  // Whether K already has this assembler's pattern (sizes and index arrays).
+  bool HasPattern(const Eigen::SparseMatrix<double>& K) const;
+
+  // The 78 lower-triangular local entries (p >= q) of a 12x12 element matrix.
+  static constexpr int kLocalEntries = 78;
+
+  DofMap dofs_;
+  std::vector<Eigen::Matrix<double, 12, 12>> element_stiffness_;
+  // Pattern of the lower-triangular K in compressed column form.
+  std::vector<int> pattern_outer_;
+  std::vector<int> pattern_inner_;
+  // scatter_[e][l]: index into valuePtr() of local entry l of tet e, -1 if a dof is fixed.
+  std::vector<std::array<int, kLocalEntries>> scatter_;
+};
+
+}  // namespace symmat
+
+#endif  // SYMMAT_FEM_STIFFNESS_ASSEMBLER_H_

@@ -1,0 +1,5 @@
+# Sources of symmat/scene: scene files and the per-scene static setup.
+target_sources(symmat PRIVATE
+  evaluate_loads.cc
+  scene_config.cc
+  static_setup.cc)

@@ -1,0 +1,20 @@
+#include "symmat/scene/evaluate_loads.h"
+
+namespace symmat {
+
+bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
+                   std::vector<LoadEvaluation>* evaluations, std::string* error) {
+  Eigen::MatrixXd U;
+  if (!setup.Solve(s, loads, &U, error)) return false;
+  evaluations->resize(loads.cols());
+  for (int j = 0; j < loads.cols(); ++j) {
+    LoadEvaluation& e = (*evaluations)[j];
+    e.displacement = U.col(j);
+    e.boundary = MeasureAsymmetry(setup.boundary_operator(), e.displacement);
+    e.volume = MeasureAsymmetry(setup.volume_operator(), e.displacement);
+    e.deviation = NodalDeviation(setup.node_operator(), e.displacement);
+  }
+  return true;
+}
+
+}  // namespace symmat

@@ -1,0 +1,29 @@
+// Static response and asymmetry of a material under a set of symmetric loads: the measurement
+// that symmat_eval prints and symmat_optimize reports before and after.
+#ifndef SYMMAT_SCENE_EVALUATE_LOADS_H_
+#define SYMMAT_SCENE_EVALUATE_LOADS_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "symmat/scene/static_setup.h"
+#include "symmat/symmetry/asymmetry_metrics.h"
+
+namespace symmat {
+
+struct LoadEvaluation {
+  AsymmetryMetrics boundary;  // the paper's samples: boundary nodes of Omega_1
+  AsymmetryMetrics volume;    // every node of Omega_1
+  Eigen::VectorXd displacement;  // 3 #V
+  Eigen::VectorXd deviation;     // #V per-node deviation (largest over the group elements)
+};
+
+// s: #T stiffness scales; loads: 3 #V by L nodal forces. One factorization, one block solve.
+bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
+                   std::vector<LoadEvaluation>* evaluations, std::string* error);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_SCENE_EVALUATE_LOADS_H_

@@ -1,0 +1,170 @@
+#include "symmat/solver/optimize_stiffness.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "symmat/energy/asymmetry_energy.h"
+#include "symmat/energy/asymmetry_residual.h"
+#include "symmat/energy/regularizer.h"
+#include "symmat/energy/static_objective.h"
+
+namespace symmat {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
+  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
+  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
+  return S * selector;
+}
+
+bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
+                    const StiffnessOptimizationOptions& options, StiffnessOptimizationResult* result,
+                    std::string* error) {
+  std::unique_ptr<AsymmetryResidual> residual =
+      AsymmetryResidual::Create(energy, options.max_jacobian_entries, error);
+  if (!residual) return false;
+  const int num_tets = energy->num_tets();
+  Eigen::VectorXd& s = result->s;
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  std::vector<double*> blocks(num_tets);
+  for (int e = 0; e < num_tets; ++e) blocks[e] = &s[e];
+  problem.AddResidualBlock(residual.get(), nullptr, blocks);
+  std::vector<std::unique_ptr<RegularizerResidual>> reg_terms;
+  for (int e = 0; e < num_tets; ++e) {
+    reg_terms.push_back(std::make_unique<RegularizerResidual>(options.weight_reg, regularizer.relative_volume(e)));
+    problem.AddResidualBlock(reg_terms.back().get(), nullptr, &s[e]);
+    problem.SetParameterLowerBound(&s[e], 0, options.s_min);
+    problem.SetParameterUpperBound(&s[e], 0, options.s_max);
+  }
+  ceres::Solver::Options solver_options;
+  solver_options.minimizer_type = ceres::TRUST_REGION;
+  solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = options.tolerance;
+  solver_options.parameter_tolerance = options.tolerance;
+  solver_options.gradient_tolerance = options.tolerance;
+  solver_options.minimizer_progress_to_stdout = false;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.num_threads = 2;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  // Ceres' cost is half the sum of squares.
+  for (const ceres::IterationSummary& it : summary.iterations) {
+    result->summary.objective_history.push_back(2.0 * it.cost);
+    if (options.progress) {
+      std::fprintf(stderr, "  iter %4d  objective %.6e  |g| %.3e  %.2f s\n", it.iteration,
+                   2.0 * it.cost, it.gradient_max_norm, it.cumulative_time_in_seconds);
+    }
+  }
+  result->summary.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result->summary.evaluations = summary.num_successful_steps + summary.num_unsuccessful_steps + 1;
+  result->summary.initial_objective = 2.0 * summary.initial_cost;
+  result->summary.final_objective = 2.0 * summary.final_cost;
+  result->summary.success = summary.IsSolutionUsable();
+  result->summary.message = summary.message;
+  result->summary.seconds = summary.total_time_in_seconds;
+  return true;
+}
+
+}  // namespace
+
+bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
+                       StiffnessOptimizationResult* result, std::string* error) {
+  if (!(options.s_min > 0) || !(options.s_min <= options.s_max) || !(options.s_max >= 1.0)) {
+    std::ostringstream msg;
+    msg << "bounds: need 0 < s_min <= s_max and s_max >= 1 (the start s = 1 must be feasible); got s_min = "
+        << options.s_min << ", s_max = " << options.s_max;
+    *error = msg.str();
+    return false;
+  }
+  if (!(options.weight_reg >= 0)) {
+    *error = "weight_reg must be non-negative";
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const AsymmetryOperator& op = options.samples == TrainingSamples::kDomainBoundary ? setup.boundary_operator()
+                                 : options.samples == TrainingSamples::kDomainVolume ? setup.volume_operator()
+                                                                                    : setup.node_operator();
+  const Eigen::SparseMatrix<double> S_free = FreeColumns(op.S, setup.dofs());
+  const Eigen::VectorXd dof_volumes = setup.FreeDofVolumes();
+  if (!ComputeTrainingForces(setup.assembler(), S_free, op.row_weights, dof_volumes,
+                             options.training, &result->training, error)) {
+    return false;
+  }
+  if (options.known_loads.cols() > 0) {
+    AppendLoads(setup.assembler(), RestrictRows(setup.dofs(), options.known_loads), dof_volumes,
+                &result->training);
+  }
+  if (options.weighting == ForceWeighting::kRelative) {
+    Eigen::MatrixXd U;
+    if (!setup.Solve(Eigen::VectorXd::Ones(setup.mesh().num_tets()), ExpandRows(setup.dofs(), result->training.F), &U, error)) {
+      return false;
+    }
+    for (int i = 0; i < U.cols(); ++i) {
+      double magnitude = 0;
+      for (size_t k = 0; k < op.sample_nodes.size(); ++k) {
+        magnitude += op.sample_weights[k] * U.col(i).segment<3>(3 * op.sample_nodes[k]).squaredNorm();
+      }
+      result->training.weights[i] = magnitude > 0 ? 1.0 / magnitude : 0.0;
+    }
+  }
+  result->training_seconds = SecondsSince(start);
+
+  const auto opt_start = std::chrono::steady_clock::now();
+  AsymmetryEnergy energy(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
+                         result->training.F, result->training.weights);
+  if (!energy.Initialize(error)) return false;
+  result->factor_nnz = energy.factor_nnz();
+  const Regularizer regularizer(setup.tet_volumes());
+  const int num_tets = setup.mesh().num_tets();
+  result->s = Eigen::VectorXd::Ones(num_tets);
+
+  if (options.solver == StiffnessSolver::kTrustRegion) {
+    if (!RunTrustRegion(&energy, regularizer, options, result, error)) return false;
+  } else {
+    BoundedLbfgsOptions lbfgs;
+    lbfgs.max_iterations = options.max_iterations;
+    lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
+    if (options.precondition) {
+      Eigen::VectorXd diagonal;
+      if (!energy.GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal, error)) return false;
+      // Never let the preconditioner go below the regularizer's curvature, so an element the
+      // asymmetry does not see keeps a sensible scale.
+      lbfgs.preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
+                             Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
+    }
+    if (options.progress) {
+      lbfgs.callback = [opt_start](int iteration, double objective, double pg, int active) {
+        std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
+                     iteration, objective, pg, active, SecondsSince(opt_start));
+        return true;
+      };
+    }
+    const StaticObjective objective(&energy, &regularizer, options.weight_reg);
+    const Eigen::VectorXd lower = Eigen::VectorXd::Constant(num_tets, options.s_min);
+    const Eigen::VectorXd upper = Eigen::VectorXd::Constant(num_tets, options.s_max);
+    result->summary = MinimizeWithBounds(objective, lower, upper, lbfgs, &result->s);
+    if (!result->summary.success && !objective.last_error().empty()) {
+      result->summary.message += ": " + objective.last_error();
+    }
+  }
+  result->optimization_seconds = SecondsSince(opt_start);
+  std::string ignored;
+  if (energy.Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
+    result->final_regularizer = regularizer.Value(result->s);
+  }
+  return true;
+}
+
+}  // namespace symmat

@@ -1,0 +1,80 @@
+// The static step of the method: per-element Young's modulus scales s in [s_min, s_max] that make
+// symmetric loads give symmetric displacements (METHOD.md sections 5 and 6).
+//
+//   1. training forces: the N lowest symmetric modes (ComputeTrainingForces), optionally with
+//      the scene's known loads appended;
+//   2. minimize F(s)/F(1) + w_r R(s) over the box from s = 1, with either
+//      - kLbfgsb: L-BFGS-B on the scalar form with the Gauss-Newton diagonal preconditioner
+//        (any size), or
+//      - kTrustRegion: Ceres' Levenberg-Marquardt on the residual form with per-element bounds
+//        (small scenes: the Jacobian is dense).
+//
+// Bounds are enforced by the solvers; the result is never clamped afterwards.
+#ifndef SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_
+#define SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "symmat/energy/training_forces.h"
+#include "symmat/scene/static_setup.h"
+#include "symmat/solver/bounded_lbfgs.h"
+
+namespace symmat {
+
+enum class StiffnessSolver { kLbfgsb, kTrustRegion };
+
+// Where the training energy samples the asymmetry (METHOD.md section 3).
+enum class TrainingSamples {
+  kDomainBoundary,  // boundary nodes of Omega_1 (the paper)
+  kDomainVolume,    // every node of Omega_1
+  kWholeMesh,       // every node of the mesh, compared with its images
+};
+
+// How the training forces are weighted in F(s).
+enum class ForceWeighting {
+  kInverseEigenvalue,  // w_i = 1 / lambda_i (the paper)
+  kRelative,           // w_i = 1 / sum_x w_x |u_i(x)|^2 at s = 1: each force's relative asymmetry counts alike
+};
+
+struct StiffnessOptimizationOptions {
+  TrainingForceOptions training;
+  TrainingSamples samples = TrainingSamples::kDomainVolume;
+  ForceWeighting weighting = ForceWeighting::kInverseEigenvalue;
+  double weight_reg = 0.1;
+  double s_min = 0.01;
+  double s_max = 1.0;
+  StiffnessSolver solver = StiffnessSolver::kLbfgsb;
+  int max_iterations = 500;
+  double tolerance = 1e-7;  // on the objective change, the step and the projected gradient
+  bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)
+  int preconditioner_probes = 16;
+  // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4).
+  Eigen::MatrixXd known_loads;
+  // Print one progress line per iteration to stderr.
+  bool progress = true;
+  // Trust region: refuse residual forms with a Jacobian larger than this.
+  int64_t max_jacobian_entries = 40'000'000;
+};
+
+struct StiffnessOptimizationResult {
+  Eigen::VectorXd s;  // #T scales
+  SolverSummary summary;
+  TrainingForces training;
+  double training_seconds = 0;
+  double optimization_seconds = 0;
+  double final_asymmetry = 0;  // F(s)/F(1) at the result
+  double final_regularizer = 0;
+  int64_t factor_nnz = 0;
+};
+
+// Returns false (with *error) only when nothing usable was produced (bad options, training
+// failed, K(1) not factorizable). A failure during the iterations keeps the best s found and
+// returns true with summary.success = false and the reason in summary.message.
+bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
+                       StiffnessOptimizationResult* result, std::string* error);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_

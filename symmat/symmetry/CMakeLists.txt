@@ -1,0 +1,11 @@
+# Sources of symmat/symmetry: groups, the fundamental domain, point location, the operator S,
+# symmetric loads and asymmetry metrics.
+target_sources(symmat PRIVATE
+  asymmetry_metrics.cc
+  asymmetry_operator.cc
+  builtin_groups.cc
+  fundamental_domain.cc
+  parse_symmetry.cc
+  point_locator.cc
+  symmetric_loads.cc
+  symmetry_group.cc)

@@ -1,0 +1,62 @@
+// The built-in symmetry groups: a mirror, an n-fold rotation, and the dihedral group of order 2n.
+//
+// All take their geometry in the mesh's own coordinates. Directions need not be unit length but
+// must be non-zero (a CHECK: parse user input with ParseSymmetry(), which reports bad values as
+// errors instead).
+#ifndef SYMMAT_SYMMETRY_BUILTIN_GROUPS_H_
+#define SYMMAT_SYMMETRY_BUILTIN_GROUPS_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "symmat/symmetry/symmetry_group.h"
+
+namespace symmat {
+
+// The mirror about the plane through `point` with normal `normal`: {id, x -> x - 2 n n.(x - p)}.
+class Reflection : public SymmetryGroup {
+ public:
+  Reflection(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
+  std::vector<Isometry> NonIdentityElements() const override;
+  std::string Name() const override;
+
+ private:
+  Eigen::Vector3d point_, normal_;
+};
+
+// C_n: rotations by 2 pi k / n, k = 1..n-1, about the axis through `point` along `axis`; n >= 2.
+class CyclicRotation : public SymmetryGroup {
+ public:
+  CyclicRotation(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, int n);
+  std::vector<Isometry> NonIdentityElements() const override;
+  std::string Name() const override;
+
+ private:
+  Eigen::Vector3d point_, axis_;
+  int n_;
+};
+
+// D_n: C_n about `axis` together with the n mirrors through the axis, one of which has normal
+// `mirror_normal` (perpendicular to the axis); 2n - 1 non-identity elements.
+class Dihedral : public SymmetryGroup {
+ public:
+  Dihedral(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, int n,
+           const Eigen::Vector3d& mirror_normal);
+  std::vector<Isometry> NonIdentityElements() const override;
+  std::string Name() const override;
+
+ private:
+  Eigen::Vector3d point_, axis_, mirror_normal_;
+  int n_;
+};
+
+// The isometry of a mirror about the plane through `point` with normal `normal`.
+Isometry MirrorIsometry(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
+// The rotation by `angle` (radians) about the axis through `point` along `axis`.
+Isometry RotationIsometry(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, double angle);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_SYMMETRY_BUILTIN_GROUPS_H_

@@ -1,0 +1,174 @@
+#include "symmat/symmetry/symmetric_loads.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+namespace symmat {
+namespace {
+
+// What the shape-dependent loads need: the group's fixed set (the mirror plane or the rotation
+// axis) as centre + the projector onto its orthogonal complement, and the largest distance of a
+// node from it.
+struct FixedSet {
+  Eigen::Vector3d centre;
+  Eigen::Matrix3d normal_projector;  // onto the directions the group moves
+  Eigen::Vector3d axis;              // the fixed set's direction when it is a line, else 0
+  double max_distance = 0;
+};
+
+FixedSet ComputeFixedSet(const TetMesh& mesh, const SymmetryGroup& group) {
+  FixedSet fs;
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+  fs.centre = GroupCentre(group, 0.5 * (lo + hi));
+  // Directions fixed by every T: the null space of the stacked (T_k - I).
+  const std::vector<Isometry> elements = group.NonIdentityElements();
+  Eigen::MatrixXd stacked(3 * elements.size(), 3);
+  for (size_t k = 0; k < elements.size(); ++k) {
+    stacked.middleRows<3>(3 * k) = elements[k].T - Eigen::Matrix3d::Identity();
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(stacked, Eigen::ComputeFullV);
+  Eigen::Matrix3d fixed_projector = Eigen::Matrix3d::Zero();
+  int fixed_dim = 0;
+  for (int j = 0; j < 3; ++j) {
+    if (svd.singularValues()[j] < 1e-9) {
+      fixed_projector += svd.matrixV().col(j) * svd.matrixV().col(j).transpose();
+      ++fixed_dim;
+    }
+  }
+  fs.normal_projector = Eigen::Matrix3d::Identity() - fixed_projector;
+  fs.axis = Eigen::Vector3d::Zero();
+  if (fixed_dim == 1) fs.axis = svd.matrixV().col(2);
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    fs.max_distance = std::max(fs.max_distance, (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).norm());
+  }
+  return fs;
+}
+
+// 0 below 3/4 of the largest distance from the fixed set, 1 at it, smooth in between.
+double EndsRamp(const FixedSet& fs, const Eigen::Vector3d& x) {
+  const double d = (fs.normal_projector * (x - fs.centre)).norm() / fs.max_distance;
+  const double t = std::clamp((d - 0.75) / 0.25, 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+  const Eigen::Vector3d centre = GroupCentre(group, 0.5 * (lo + hi));
+  const double scale = 0.5 * (hi - lo).norm();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  // phi(q) = C m(q), m = the 10 monomials of degree <= 2 in q = (x - centre) / scale.
+  Eigen::Matrix<double, 3, 10> C;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 3; ++i) C(i, j) = normal(rng);
+  auto phi = [C, centre, scale](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d q = (x - centre) / scale;
+    Eigen::Matrix<double, 10, 1> m;
+    m << 1, q.x(), q.y(), q.z(), q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(),
+        q.y() * q.z(), q.z() * q.x();
+    return Eigen::Vector3d(C * m);
+  };
+  std::vector<Isometry> group_elements = group.NonIdentityElements();
+  group_elements.push_back(Isometry());
+  return [phi, group_elements](const Eigen::Vector3d& x) {
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (const Isometry& g : group_elements) b += g.T * phi(g.ApplyInverse(x));
+    return Eigen::Vector3d(b / static_cast<double>(group_elements.size()));
+  };
+}
+
+bool ParseSeed(const std::string& text, unsigned* seed) {
+  if (text.empty() || text.size() > 9) return false;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  *seed = static_cast<unsigned>(std::strtoul(text.c_str(), nullptr, 10));
+  return true;
+}
+
+}  // namespace
+
+Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
+                               const Eigen::VectorXd& nodal_volumes) {
+  Eigen::VectorXd f(3 * mesh.num_nodes());
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    f.segment<3>(3 * n) = density(mesh.V.row(n).transpose()) * nodal_volumes[n];
+  }
+  return f;
+}
+
+double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group, const LoadDensity& density) {
+  double defect = 0, largest = 0;
+  const std::vector<Isometry> elements = group.NonIdentityElements();
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    const Eigen::Vector3d x = mesh.V.row(n).transpose();
+    const Eigen::Vector3d b = density(x);
+    largest = std::max(largest, b.norm());
+    for (const Isometry& g : elements) defect = std::max(defect, (density(g.Apply(x)) - g.T * b).norm());
+  }
+  return largest > 0 ? defect / largest : 0.0;
+}
+
+bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const SymmetryGroup& group,
+                       SymmetricLoad* load, std::string* error) {
+  const FixedSet fs = ComputeFixedSet(mesh, group);
+  load->name = name;
+  const Eigen::Vector3d down(0, 0, -1);
+  if (name == "gravity") {
+    load->density = [down](const Eigen::Vector3d&) { return down; };
+  } else if (name == "down_ends") {
+    load->density = [fs, down](const Eigen::Vector3d& x) { return Eigen::Vector3d(EndsRamp(fs, x) * down); };
+  } else if (name == "outward") {
+    load->density = [fs](const Eigen::Vector3d& x) {
+      const Eigen::Vector3d r = fs.normal_projector * (x - fs.centre);
+      const double ramp = EndsRamp(fs, x);
+      return ramp > 0 ? Eigen::Vector3d(ramp * r.normalized()) : Eigen::Vector3d::Zero();
+    };
+  } else if (name == "spin") {
+    if (fs.axis.isZero()) {
+      *error = "load 'spin' needs a group with a rotation axis; '" + group.Name() + "' has none";
+      return false;
+    }
+    load->density = [fs](const Eigen::Vector3d& x) {
+      const Eigen::Vector3d radial = fs.normal_projector * (x - fs.centre);
+      const Eigen::Vector3d tangent = fs.axis.cross(radial);
+      const double ramp = EndsRamp(fs, x);
+      return ramp > 0 ? Eigen::Vector3d(ramp * tangent.normalized()) : Eigen::Vector3d::Zero();
+    };
+  } else if (name.rfind("random:", 0) == 0) {
+    unsigned seed = 0;
+    if (!ParseSeed(name.substr(7), &seed)) {
+      *error = "load '" + name + "': expected random:SEED with SEED a non-negative integer";
+      return false;
+    }
+    load->density = RandomPolynomialLoad(mesh, group, seed);
+  } else {
+    *error = "unknown load '" + name +
+             "'; expected gravity, down_ends, outward, spin, random:SEED or all";
+    return false;
+  }
+  const double defect = LoadSymmetryDefect(mesh, group, load->density);
+  if (defect > 1e-6) {
+    *error = "load '" + name + "' is not symmetric under " + group.Name() +
+             " (relative defect " + std::to_string(defect) + ")";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {
+  std::vector<std::string> names;
+  for (const char* name : {"gravity", "down_ends", "outward", "spin"}) {
+    SymmetricLoad load;
+    std::string ignored;
+    if (MakeSymmetricLoad(name, mesh, group, &load, &ignored)) names.push_back(name);
+  }
+  return names;
+}
+
+}  // namespace symmat

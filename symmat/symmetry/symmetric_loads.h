@@ -1,0 +1,52 @@
+// Symmetric loads: continuous body-force densities b(x) with b(g(x)) = T b(x) for every group
+// element, discretized consistently as nodal forces f_n = b(x_n) V_n with the lumped nodal volume
+// (METHOD.md section 8: equal forces on unequal nodes would be a physically asymmetric load).
+//
+// Named loads (the paper's, section 5):
+//   gravity    b = -e_z everywhere (symmetric when every T fixes e_z)
+//   down_ends  -e_z on the ends or tips: the part of the shape farthest from the mirror plane or
+//              rotation axis (a smooth ramp over the outer quarter of that distance)
+//   outward    away from the plane or axis, on the ends
+//   spin       about the rotation axis, on the ends (rotation groups only)
+//   random:S   (1/|G|) sum_g T_g phi(g^{-1} x) for a random quadratic polynomial phi, seed S
+// Every load is checked for symmetry at sample points; one that is not symmetric under the
+// group (gravity along a mirror normal, spin with a mirror) is an error naming the load.
+#ifndef SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_
+#define SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "symmat/mesh/tet_mesh.h"
+#include "symmat/symmetry/symmetry_group.h"
+
+namespace symmat {
+
+using LoadDensity = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
+
+struct SymmetricLoad {
+  std::string name;
+  LoadDensity density;  // force per unit volume
+};
+
+// The named loads that are symmetric under `group` on `mesh` ("all" expands to these).
+std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group);
+
+// Builds the load `name` (see above) for `group` on `mesh`; false with a message when the name
+// is unknown or the load is not symmetric under the group.
+bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const SymmetryGroup& group,
+                       SymmetricLoad* load, std::string* error);
+
+// Nodal forces f_n = b(x_n) V_n (3 #V, node-major). nodal_volumes: NodalVolumes(mesh).
+Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
+                               const Eigen::VectorXd& nodal_volumes);
+
+// Largest |b(g x) - T b(x)| over the mesh nodes relative to the largest |b|.
+double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group, const LoadDensity& density);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_

@@ -1,0 +1,9 @@
+symmat_add_test(test_fem
+  cantilever_test.cc
+  dof_map_test.cc
+  element_stiffness_test.cc
+  fixed_regions_test.cc
+  nodal_weights_test.cc
+  sparse_cholesky_test.cc
+  stiffness_assembler_test.cc
+  tet_geometry_test.cc)

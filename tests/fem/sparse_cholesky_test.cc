@@ -1,0 +1,160 @@
+#include "symmat/fem/sparse_cholesky.h"
+
+#include <glog/logging.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cstdlib>
+
+#include "symmat/fem/dof_map.h"
+#include "symmat/fem/fixed_regions.h"
+#include "symmat/fem/stiffness_assembler.h"
+#include "tests/support/test_meshes.h"
+
+namespace symmat {
+namespace {
+
+// A small jittered bar fixed at x = 0, with random element scales.
+struct SmallProblem {
+  TetMesh mesh;
+  DofMap dofs;
+  Eigen::SparseMatrix<double> K;
+};
+
+SmallProblem MakeSmallProblem(unsigned seed) {
+  SmallProblem problem;
+  problem.mesh = testing::MakeBoxMesh({0, 0, 0}, {2, 1, 1}, 6, 3, 3);
+  testing::JitterNodes(&problem.mesh, 0.03, seed);
+  std::vector<FixedRegion> regions;
+  std::vector<bool> fixed;
+  std::string error;
+  CHECK(ParseFixedRegions("box:-1,-1,-1,0.05,2,2", &regions, &error)) << error;
+  CHECK(SelectFixedNodes(problem.mesh, regions, &fixed, &error)) << error;
+  problem.dofs = MakeDofMap(problem.mesh.num_nodes(), fixed);
+  const StiffnessAssembler assembler(problem.mesh, problem.dofs, 1e4, 0.3);
+  std::srand(seed);
+  const Eigen::VectorXd s =
+      (Eigen::VectorXd::Random(problem.mesh.num_tets()).array() * 0.495 + 0.505).matrix();
+  assembler.Assemble(s, &problem.K);
+  return problem;
+}
+
+double RelativeError(const Eigen::MatrixXd& X, const Eigen::MatrixXd& reference) {
+  return (X - reference).norm() / reference.norm();
+}
+
+void ExpectSolvesLikeDenseLLT(const SparseCholesky::Options& options) {
+  const SmallProblem problem = MakeSmallProblem(3);
+  const Eigen::MatrixXd dense =
+      Eigen::MatrixXd(Eigen::SparseMatrix<double>(problem.K.selfadjointView<Eigen::Lower>()));
+  std::srand(9);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(problem.K.rows(), 7);
+  const Eigen::MatrixXd reference = dense.llt().solve(B);
+
+  SparseCholesky cholesky(options);
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
+  EXPECT_EQ(cholesky.num_rows(), problem.K.rows());
+  if (options.use_metis) EXPECT_EQ(cholesky.ordering(), "METIS");
+  EXPECT_GE(cholesky.factor_nnz(), problem.K.nonZeros());
+  EXPECT_GT(cholesky.factor_flops(), 0.0);
+  ASSERT_TRUE(cholesky.Factorize(problem.K, &error)) << error;
+  EXPECT_TRUE(cholesky.is_factorized());
+  Eigen::MatrixXd X;
+  ASSERT_TRUE(cholesky.Solve(B, &X, &error)) << error;
+  EXPECT_LT(RelativeError(X, reference), 1e-10);
+  Eigen::MatrixXd BX = B;
+  ASSERT_TRUE(cholesky.SolveInPlace(&BX, &error)) << error;
+  EXPECT_EQ(BX, X);
+}
+
+TEST(SparseCholesky, SupernodalMetisSolvesManyRightHandSidesLikeDenseLLT) {
+  ExpectSolvesLikeDenseLLT(SparseCholesky::Options());
+}
+
+TEST(SparseCholesky, SimplicialAndCholmodsOwnOrderingSolveLikeDenseLLT) {
+  SparseCholesky::Options options;
+  options.supernodal = false;
+  options.use_metis = false;
+  ExpectSolvesLikeDenseLLT(options);
+}
+
+TEST(SparseCholesky, RefactorizationWithNewValuesSolvesTheNewSystem) {
+  const SmallProblem first = MakeSmallProblem(4);
+  SmallProblem second = MakeSmallProblem(4);
+  second.K *= 3.0;
+  SparseCholesky cholesky;
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(first.K, &error)) << error;
+  ASSERT_TRUE(cholesky.Factorize(first.K, &error)) << error;
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(first.K.rows());
+  Eigen::MatrixXd x1, x2;
+  ASSERT_TRUE(cholesky.Solve(b, &x1, &error)) << error;
+  ASSERT_TRUE(cholesky.Factorize(second.K, &error)) << error;
+  ASSERT_TRUE(cholesky.Solve(b, &x2, &error)) << error;
+  EXPECT_LT(RelativeError(3.0 * x2, x1), 1e-12);
+}
+
+TEST(SparseCholesky, FixedNodesDoNotMove) {
+  const SmallProblem problem = MakeSmallProblem(5);
+  SparseCholesky cholesky;
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
+  ASSERT_TRUE(cholesky.Factorize(problem.K, &error)) << error;
+  // A downward body load on every node, fixed ones included: Restrict drops their share.
+  Eigen::VectorXd f_full = Eigen::VectorXd::Zero(3 * problem.mesh.num_nodes());
+  for (int n = 0; n < problem.mesh.num_nodes(); ++n) f_full[3 * n + 2] = -1.0;
+  Eigen::MatrixXd u_free;
+  ASSERT_TRUE(cholesky.Solve(Restrict(problem.dofs, f_full), &u_free, &error)) << error;
+  const Eigen::VectorXd u = Expand(problem.dofs, u_free);
+  int num_fixed = 0;
+  for (int d = 0; d < u.size(); ++d) {
+    if (problem.dofs.full_to_free[d] >= 0) continue;
+    ++num_fixed;
+    EXPECT_EQ(u[d], 0.0) << "dof " << d;
+  }
+  EXPECT_EQ(num_fixed, 3 * 16);  // the 4 x 4 nodes of the x = 0 face
+  EXPECT_LT(u.minCoeff(), 0.0);
+}
+
+TEST(SparseCholesky, AnIndefiniteMatrixIsReportedNotFactorized) {
+  for (const bool supernodal : {true, false}) {
+    SmallProblem problem = MakeSmallProblem(6);
+    // Make one diagonal entry negative: the matrix is then indefinite.
+    const int column = problem.K.rows() / 2;
+    problem.K.coeffRef(column, column) = -problem.K.coeff(column, column);
+    SparseCholesky::Options options;
+    options.supernodal = supernodal;
+    SparseCholesky cholesky(options);
+    std::string error;
+    ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
+    EXPECT_FALSE(cholesky.Factorize(problem.K, &error));
+    EXPECT_FALSE(cholesky.is_factorized());
+    EXPECT_NE(error.find("not positive definite"), std::string::npos) << error;
+    EXPECT_NE(error.find("column"), std::string::npos) << error;
+
+    // A later factorization of a good matrix with the same pattern succeeds.
+    problem.K.coeffRef(column, column) = -problem.K.coeff(column, column);
+    EXPECT_TRUE(cholesky.Factorize(problem.K, &error)) << error;
+    Eigen::MatrixXd x;
+    EXPECT_TRUE(cholesky.Solve(Eigen::VectorXd::Ones(problem.K.rows()), &x, &error)) << error;
+  }
+}
+
+TEST(SparseCholesky, ASingularStiffnessWithNothingFixedIsReported) {
+  const TetMesh mesh = testing::MakeBoxMesh({0, 0, 0}, {1, 1, 1}, 2, 2, 2);
+  const DofMap dofs = MakeDofMap(mesh.num_nodes(), std::vector<bool>(mesh.num_nodes(), false));
+  const StiffnessAssembler assembler(mesh, dofs, 1.0, 0.3);
+  Eigen::SparseMatrix<double> K;
+  assembler.Assemble(Eigen::VectorXd::Ones(mesh.num_tets()), &K);
+  // Shift the spectrum down so that the rigid modes are clearly negative.
+  assembler.AddDiagonal(Eigen::VectorXd::Constant(dofs.num_free(), -1e-3), &K);
+  SparseCholesky cholesky;
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(K, &error)) << error;
+  EXPECT_FALSE(cholesky.Factorize(K, &error));
+  EXPECT_NE(error.find("not positive definite"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace symmat
