@@ -37,9 +37,8 @@ DEFINE_string(samples, "volume",
 DEFINE_string(force_model, "density",
               "Training forces. Options are: density (mode read as a force density, f = W_v z), "
               "nodal (mode used as nodal forces, as in the paper).");
-DEFINE_string(force_weights, "eigenvalue",
-              "Weights of the training forces. Options are: relative (each force's asymmetry "
-              "relative to its displacement counts alike), eigenvalue (1/lambda, the paper).");
+DEFINE_int32(num_probe_loads, 0, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
+DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
@@ -64,6 +63,8 @@ bool ParseOptions(const cli::LoadedScene& scene, StiffnessOptimizationOptions* o
   options->max_iterations = FLAGS_max_iterations;
   options->tolerance = FLAGS_tolerance;
   options->precondition = FLAGS_precondition;
+  options->num_probe_loads = FLAGS_num_probe_loads;
+  options->probe_share = FLAGS_probe_share;
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
   if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
@@ -93,13 +94,6 @@ bool ParseOptions(const cli::LoadedScene& scene, StiffnessOptimizationOptions* o
     options->training.model = ForceModel::kNodal;
   } else {
     return *error = "--force_model: expected density or nodal, got '" + FLAGS_force_model + "'", false;
-  }
-  if (FLAGS_force_weights == "relative") {
-    options->weighting = ForceWeighting::kRelative;
-  } else if (FLAGS_force_weights == "eigenvalue") {
-    options->weighting = ForceWeighting::kInverseEigenvalue;
-  } else {
-    return *error = "--force_weights: expected relative or eigenvalue, got '" + FLAGS_force_weights + "'", false;
   }
   if (FLAGS_train_on_loads != "scene" && FLAGS_train_on_loads != "true" && FLAGS_train_on_loads != "false") {
     return *error = "--train_on_loads: expected scene, true or false", false;

@@ -128,24 +128,4 @@ bool ComputeTrainingForces(const StiffnessAssembler& assembler,
   }
   return true;
 }
-
-void AppendLoads(const StiffnessAssembler& assembler, const Eigen::MatrixXd& loads,
-                 const Eigen::VectorXd& dof_volumes, TrainingForces* forces) {
-  Eigen::SparseMatrix<double> K;
-  assembler.Assemble(Eigen::VectorXd::Ones(assembler.num_tets()), &K);
-  const Eigen::SparseMatrix<double> K_full = K.selfadjointView<Eigen::Lower>();
-  const int old = static_cast<int>(forces->F.cols());
-  forces->F.conservativeResize(Eigen::NoChange, old + loads.cols());
-  forces->weights.conservativeResize(old + loads.cols());
-  forces->eigenvalues.conservativeResize(old + loads.cols());
-  for (int j = 0; j < loads.cols(); ++j) {
-    const Eigen::VectorXd z = loads.col(j).cwiseQuotient(dof_volumes);
-    const double scale = 1.0 / std::sqrt(z.dot(loads.col(j)));  // f^T W_v^{-1} f = 1
-    const double lambda = z.dot(K_full * z) / z.dot(loads.col(j));
-    forces->F.col(old + j) = loads.col(j) * scale;
-    forces->eigenvalues[old + j] = lambda;
-    forces->weights[old + j] = 1.0 / lambda;
-  }
-}
-
 }  // namespace symmat

@@ -46,11 +46,6 @@ bool ComputeTrainingForces(const StiffnessAssembler& assembler,
                            const TrainingForceOptions& options, TrainingForces* forces,
                            std::string* error);
 
-// Appends known loads (free dofs, one per column) to the training set: each is scaled like a
-// mode (f^T W_v^{-1} f = 1) and weighted by 1 / its Rayleigh quotient z^T K z / z^T W_v z, z = W_v^{-1} f.
-void AppendLoads(const StiffnessAssembler& assembler, const Eigen::MatrixXd& loads,
-                 const Eigen::VectorXd& dof_volumes, TrainingForces* forces);
-
 }  // namespace symmat
 
 #endif  // SYMMAT_ENERGY_TRAINING_FORCES_H_

@@ -1,8 +1,11 @@
 #include "symmat/solver/optimize_stiffness.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 #include <sstream>
 
 #include <ceres/ceres.h>
@@ -11,6 +14,7 @@
 #include "symmat/energy/asymmetry_residual.h"
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
+#include "symmat/symmetry/symmetric_loads.h"
 
 namespace symmat {
 namespace {
@@ -77,6 +81,70 @@ bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
   return true;
 }
 
+// Sum over the operator's samples of w_x |u(x)|^2 for each column of U (3 #V rows).
+Eigen::VectorXd SampleMagnitudes(const AsymmetryOperator& op, const Eigen::MatrixXd& U) {
+  Eigen::VectorXd magnitude = Eigen::VectorXd::Zero(U.cols());
+  for (int i = 0; i < U.cols(); ++i)
+    for (size_t k = 0; k < op.sample_nodes.size(); ++k) {
+      magnitude[i] += op.sample_weights[k] * U.col(i).segment<3>(3 * op.sample_nodes[k]).squaredNorm();
+    }
+  return magnitude;
+}
+
+// Weighted asymmetry w_x |(S u)_x|^2 summed, per column.
+Eigen::VectorXd Asymmetries(const AsymmetryOperator& op, const Eigen::MatrixXd& U) {
+  return (op.row_weights.asDiagonal() * (op.S * U).cwiseAbs2()).colwise().sum().transpose();
+}
+
+const AsymmetryOperator& TrainingOperator(const StaticSetup& setup, TrainingSamples samples) {
+  switch (samples) {
+    case TrainingSamples::kDomainBoundary:
+      return setup.boundary_operator();
+    case TrainingSamples::kDomainVolume:
+      return setup.volume_operator();
+    case TrainingSamples::kWholeMesh:
+      break;
+  }
+  return setup.node_operator();
+}
+
+struct TrainingGroup {
+  std::string name;
+  Eigen::MatrixXd F;        // free dofs by forces
+  Eigen::VectorXd weights;  // relative weights within the group; empty: 1 / |u_i(1)|^2
+  double share;             // the group's share of F(1)
+};
+
+// Stacks the groups into one training set whose weights give each group its share of F(1).
+bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op,
+                           const std::vector<TrainingGroup>& groups, TrainingForces* training,
+                           std::string* error) {
+  int total = 0;
+  for (const TrainingGroup& g : groups) total += static_cast<int>(g.F.cols());
+  training->F.resize(setup.dofs().num_free(), total);
+  training->weights.resize(total);
+  int column = 0;
+  for (const TrainingGroup& g : groups) training->F.middleCols(column, g.F.cols()) = g.F, column += g.F.cols();
+  Eigen::MatrixXd U;
+  if (!setup.Solve(Eigen::VectorXd::Ones(setup.mesh().num_tets()), ExpandRows(setup.dofs(), training->F), &U, error)) {
+    return false;
+  }
+  const Eigen::VectorXd asymmetry = Asymmetries(op, U), magnitude = SampleMagnitudes(op, U);
+  column = 0;
+  for (const TrainingGroup& g : groups) {
+    const int n = static_cast<int>(g.F.cols());
+    Eigen::VectorXd w = g.weights.size() == n ? g.weights : Eigen::VectorXd(magnitude.segment(column, n).cwiseInverse());
+    const double group_asymmetry = asymmetry.segment(column, n).dot(w);
+    if (!(group_asymmetry > 0)) {
+      *error = "the " + g.name + " training forces give no asymmetry at s = 1";
+      return false;
+    }
+    training->weights.segment(column, n) = w * (g.share / group_asymmetry);
+    column += n;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
@@ -93,32 +161,35 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     return false;
   }
   const auto start = std::chrono::steady_clock::now();
-  const AsymmetryOperator& op = options.samples == TrainingSamples::kDomainBoundary ? setup.boundary_operator()
-                                 : options.samples == TrainingSamples::kDomainVolume ? setup.volume_operator()
-                                                                                    : setup.node_operator();
+  const AsymmetryOperator& op = TrainingOperator(setup, options.samples);
   const Eigen::SparseMatrix<double> S_free = FreeColumns(op.S, setup.dofs());
   const Eigen::VectorXd dof_volumes = setup.FreeDofVolumes();
+  TrainingForces modes;
   if (!ComputeTrainingForces(setup.assembler(), S_free, op.row_weights, dof_volumes,
-                             options.training, &result->training, error)) {
+                             options.training, &modes, error)) {
     return false;
   }
+  // Training groups (METHOD.md section 5 and our measurements in BUILD_NOTES.md): the modes with
+  // the paper's weights 1/lambda; probe loads and known loads each weighted by the inverse of
+  // their squared response, so that each counts by its relative asymmetry. Every group is scaled
+  // so that its share of F(1) is its `share`.
+  std::vector<TrainingGroup> groups = {{"modes", modes.F, modes.weights, 1.0}};
+  if (options.num_probe_loads > 0) {
+    Eigen::MatrixXd probes(3 * setup.mesh().num_nodes(), options.num_probe_loads);
+    for (int j = 0; j < options.num_probe_loads; ++j) {
+      SymmetricLoad load;
+      if (!MakeSymmetricLoad("bump:" + std::to_string(j + 1), setup.mesh(), setup.group(), &load, error)) return false;
+      probes.col(j) = DiscretizeLoad(setup.mesh(), load.density, setup.nodal_volumes());
+    }
+    groups.push_back({"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
+  }
   if (options.known_loads.cols() > 0) {
-    AppendLoads(setup.assembler(), RestrictRows(setup.dofs(), options.known_loads), dof_volumes,
-                &result->training);
+    groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(), options.known_share});
   }
-  if (options.weighting == ForceWeighting::kRelative) {
-    Eigen::MatrixXd U;
-    if (!setup.Solve(Eigen::VectorXd::Ones(setup.mesh().num_tets()), ExpandRows(setup.dofs(), result->training.F), &U, error)) {
-      return false;
-    }
-    for (int i = 0; i < U.cols(); ++i) {
-      double magnitude = 0;
-      for (size_t k = 0; k < op.sample_nodes.size(); ++k) {
-        magnitude += op.sample_weights[k] * U.col(i).segment<3>(3 * op.sample_nodes[k]).squaredNorm();
-      }
-      result->training.weights[i] = magnitude > 0 ? 1.0 / magnitude : 0.0;
-    }
-  }
+  if (!CombineTrainingGroups(setup, op, groups, &result->training, error)) return false;
+  result->training.eigenvalues = modes.eigenvalues;
+  result->training.max_kernel_residual = modes.max_kernel_residual;
+  result->training.num_dofs = modes.num_dofs;
   result->training_seconds = SecondsSince(start);
 
   const auto opt_start = std::chrono::steady_clock::now();

@@ -32,16 +32,13 @@ enum class TrainingSamples {
   kWholeMesh,       // every node of the mesh, compared with its images
 };
 
-// How the training forces are weighted in F(s).
-enum class ForceWeighting {
-  kInverseEigenvalue,  // w_i = 1 / lambda_i (the paper)
-  kRelative,           // w_i = 1 / sum_x w_x |u_i(x)|^2 at s = 1: each force's relative asymmetry counts alike
-};
-
 struct StiffnessOptimizationOptions {
   TrainingForceOptions training;
   TrainingSamples samples = TrainingSamples::kDomainVolume;
-  ForceWeighting weighting = ForceWeighting::kInverseEigenvalue;
+  // Probe loads: num_probe_loads smooth symmetric bumps (loads "bump:1", "bump:2", ...), each
+  // weighted by its relative asymmetry; the group's share of F(1) is probe_share (the modes' is 1).
+  int num_probe_loads = 0;
+  double probe_share = 1.0;
   double weight_reg = 0.1;
   double s_min = 0.01;
   double s_max = 1.0;
@@ -50,8 +47,10 @@ struct StiffnessOptimizationOptions {
   double tolerance = 1e-7;  // on the objective change, the step and the projected gradient
   bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)
   int preconditioner_probes = 16;
-  // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4).
+  // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4),
+  // weighted like the probe loads, with their group's share known_share.
   Eigen::MatrixXd known_loads;
+  double known_share = 1.0;
   // Print one progress line per iteration to stderr.
   bool progress = true;
   // Trust region: refuse residual forms with a Jacobian larger than this.

@@ -16,8 +16,10 @@ std::string Vec(const Eigen::Vector3d& v) {
 }
 
 Eigen::Vector3d Unit(const Eigen::Vector3d& v) {
-  CHECK(v.allFinite() && v.norm() > 0) << "direction must be finite and non-zero";
-  return v.normalized();
+  // stableNorm: a direction like (1e200, 0, 0) must not overflow to infinity, nor (1e-200, 0, 0)
+  // underflow to zero.
+  CHECK(v.allFinite() && v.stableNorm() > 0) << "direction must be finite and non-zero";
+  return v / v.stableNorm();
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ bool ParseSymmetry(const std::string& spec, std::unique_ptr<SymmetryGroup>* grou
   };
   auto direction = [&](const std::string& text, const char* name, Eigen::Vector3d* v) {
     if (!ParseVector(text, v)) return fail(std::string(name) + " must be three numbers x,y,z");
-    if (v->norm() == 0) return fail(std::string(name) + " must be non-zero");
+    if (!(v->stableNorm() > 0)) return fail(std::string(name) + " must be non-zero");
     return true;
   };
   Eigen::Vector3d p, a, m;
@@ -82,7 +82,7 @@ bool ParseSymmetry(const std::string& spec, std::unique_ptr<SymmetryGroup>* grou
       return true;
     }
     if (!direction(f[4], "mirror normal", &m)) return false;
-    if (std::abs(a.normalized().dot(m.normalized())) > 1e-9) {
+    if (std::abs((a / a.stableNorm()).dot(m / m.stableNorm())) > 1e-9) {
       return fail("mirror normal must be perpendicular to the axis");
     }
     *group = std::make_unique<Dihedral>(p, a, n, m);

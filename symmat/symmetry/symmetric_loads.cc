@@ -56,23 +56,8 @@ double EndsRamp(const FixedSet& fs, const Eigen::Vector3d& x) {
   return t * t * (3 - 2 * t);
 }
 
-LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
-  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
-  const Eigen::Vector3d centre = GroupCentre(group, 0.5 * (lo + hi));
-  const double scale = 0.5 * (hi - lo).norm();
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal;
-  // phi(q) = C m(q), m = the 10 monomials of degree <= 2 in q = (x - centre) / scale.
-  Eigen::Matrix<double, 3, 10> C;
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 3; ++i) C(i, j) = normal(rng);
-  auto phi = [C, centre, scale](const Eigen::Vector3d& x) {
-    const Eigen::Vector3d q = (x - centre) / scale;
-    Eigen::Matrix<double, 10, 1> m;
-    m << 1, q.x(), q.y(), q.z(), q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(),
-        q.y() * q.z(), q.z() * q.x();
-    return Eigen::Vector3d(C * m);
-  };
+// The symmetrization (1/|G|) sum_g T_g phi(g^{-1} x) of any density phi: a symmetric density.
+LoadDensity Symmetrize(const SymmetryGroup& group, LoadDensity phi) {
   std::vector<Isometry> group_elements = group.NonIdentityElements();
   group_elements.push_back(Isometry());
   return [phi, group_elements](const Eigen::Vector3d& x) {
@@ -80,6 +65,71 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
     for (const Isometry& g : group_elements) b += g.T * phi(g.ApplyInverse(x));
     return Eigen::Vector3d(b / static_cast<double>(group_elements.size()));
   };
+}
+
+// The monomials of degree <= degree (at most 3) in q = (x - centre) / scale.
+Eigen::VectorXd Monomials(const Eigen::Vector3d& q, int degree) {
+  std::vector<double> m = {1.0};
+  if (degree >= 1) m.insert(m.end(), {q.x(), q.y(), q.z()});
+  if (degree >= 2) {
+    m.insert(m.end(), {q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(), q.z() * q.x()});
+  }
+  if (degree >= 3) {
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b)
+        for (int c = b; c < 3; ++c) m.push_back(q[a] * q[b] * q[c]);
+  }
+  return Eigen::Map<Eigen::VectorXd>(m.data(), m.size());
+}
+
+struct NormalizedFrame {
+  Eigen::Vector3d centre;
+  double scale;
+};
+
+NormalizedFrame FrameOf(const TetMesh& mesh, const SymmetryGroup& group) {
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+  return {GroupCentre(group, 0.5 * (lo + hi)), 0.5 * (hi - lo).norm()};
+}
+
+LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
+  const NormalizedFrame frame = FrameOf(mesh, group);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  // phi(q) = C m(q), m = the 10 monomials of degree <= 2.
+  Eigen::Matrix<double, 3, 10> C;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 3; ++i) C(i, j) = normal(rng);
+  return Symmetrize(group, [C, frame](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(C * Monomials((x - frame.centre) / frame.scale, 2));
+  });
+}
+
+// A Gaussian bump of width 0.2 (half bounding-box diagonal) at a random node. Its direction, in
+// the frame of the group's fixed set at the bump's centre, is one of: radial (away from the plane
+// or axis), axial (along the fixed set, e.g. -z) or tangential, by seed modulo 3.
+LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
+  const NormalizedFrame frame = FrameOf(mesh, group);
+  const FixedSet fs = ComputeFixedSet(mesh, group);
+  std::mt19937_64 rng(seed);
+  // Centres favour the parts far from the plane or axis, where loads act in practice:
+  // probability proportional to the squared distance from the fixed set.
+  std::vector<double> chance(mesh.num_nodes());
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    chance[n] = (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).squaredNorm();
+  }
+  std::discrete_distribution<int> node(chance.begin(), chance.end());
+  const Eigen::Vector3d centre = mesh.V.row(node(rng)).transpose();
+  const Eigen::Vector3d radial = (fs.normal_projector * (centre - fs.centre)).normalized();
+  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
+  axial.normalize();
+  const Eigen::Vector3d tangential = axial.cross(radial);
+  const Eigen::Vector3d direction = seed % 3 == 0 ? radial : seed % 3 == 1 ? axial : tangential;
+  const double width = 0.2 * frame.scale;
+  return Symmetrize(group, [centre, direction, width](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(direction * std::exp(-(x - centre).squaredNorm() / (2 * width * width)));
+  });
 }
 
 bool ParseSeed(const std::string& text, unsigned* seed) {
@@ -147,6 +197,13 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
       return false;
     }
     load->density = RandomPolynomialLoad(mesh, group, seed);
+  } else if (name.rfind("bump:", 0) == 0) {
+    unsigned seed = 0;
+    if (!ParseSeed(name.substr(5), &seed)) {
+      *error = "load '" + name + "': expected bump:SEED with SEED a non-negative integer";
+      return false;
+    }
+    load->density = RandomBumpLoad(mesh, group, seed);
   } else {
     *error = "unknown load '" + name +
              "'; expected gravity, down_ends, outward, spin, random:SEED or all";
@@ -159,6 +216,20 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     return false;
   }
   return true;
+}
+
+std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const SymmetryGroup& group,
+                                                     int degree) {
+  const NormalizedFrame frame = FrameOf(mesh, group);
+  const int num_monomials = static_cast<int>(Monomials(Eigen::Vector3d::Zero(), degree).size());
+  std::vector<LoadDensity> densities;
+  for (int j = 0; j < num_monomials; ++j)
+    for (int c = 0; c < 3; ++c) {
+      densities.push_back(Symmetrize(group, [frame, degree, j, c](const Eigen::Vector3d& x) {
+        return Eigen::Vector3d(Eigen::Vector3d::Unit(c) * Monomials((x - frame.centre) / frame.scale, degree)[j]);
+      }));
+    }
+  return densities;
 }
 
 std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {

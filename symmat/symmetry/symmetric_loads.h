@@ -40,6 +40,12 @@ std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryG
 bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const SymmetryGroup& group,
                        SymmetricLoad* load, std::string* error);
 
+// The symmetrizations of e_c m(q) for every component c and every monomial m of degree <= degree
+// (0..3) in the normalized coordinates q = (x - centre) / (half the bounding-box diagonal). Some
+// vanish or repeat under the group; callers orthogonalize.
+std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const SymmetryGroup& group,
+                                                     int degree);
+
 // Nodal forces f_n = b(x_n) V_n (3 #V, node-major). nodal_volumes: NodalVolumes(mesh).
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
                                const Eigen::VectorXd& nodal_volumes);

@@ -1,0 +1,196 @@
+#include "symmat/energy/asymmetry_energy.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/energy/energy_fixture.h"
+
+namespace symmat {
+namespace {
+
+using testing::EnergyScene;
+using testing::RandomDirection;
+using testing::RandomInterior;
+
+double Value(AsymmetryEnergy* energy, const Eigen::VectorXd& s) {
+  double value = 0;
+  std::string error;
+  EXPECT_TRUE(energy->Evaluate(s, &value, nullptr, &error)) << error;
+  return value;
+}
+
+TEST(AsymmetryEnergy, IsOneAtUnitScales) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  EXPECT_GT(scene.energy->reference_value(), 0);
+  EXPECT_NEAR(Value(scene.energy.get(), Eigen::VectorXd::Ones(scene.num_tets())), 1.0, 1e-13);
+  // And something else elsewhere.
+  EXPECT_GT(std::abs(Value(scene.energy.get(), RandomInterior(scene.num_tets(), 1)) - 1.0), 1e-3);
+}
+
+TEST(AsymmetryEnergy, GradientMatchesCentralDifferencesAlongRandomDirections) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  for (unsigned trial = 0; trial < 4; ++trial) {
+    const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 10 + trial);
+    const Eigen::VectorXd d = RandomDirection(scene.num_tets(), 20 + trial);
+    double value = 0;
+    Eigen::VectorXd gradient;
+    std::string error;
+    ASSERT_TRUE(scene.energy->Evaluate(s, &value, &gradient, &error)) << error;
+    ASSERT_EQ(gradient.size(), scene.num_tets());
+    const double h = 1e-5;
+    const double fd = (Value(scene.energy.get(), s + h * d) - Value(scene.energy.get(), s - h * d)) / (2 * h);
+    const double analytic = gradient.dot(d);
+    EXPECT_NEAR(analytic, fd, 1e-5 * std::abs(fd)) << "trial " << trial;
+    EXPECT_GT(std::abs(fd), 1e-6 * value);
+  }
+}
+
+TEST(AsymmetryEnergy, GradientMatchesCentralDifferencesPerElement) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 3);
+  double value = 0;
+  Eigen::VectorXd gradient;
+  std::string error;
+  ASSERT_TRUE(scene.energy->Evaluate(s, &value, &gradient, &error)) << error;
+  const double scale = gradient.lpNorm<Eigen::Infinity>();
+  for (int e = 0; e < scene.num_tets(); e += 17) {
+    Eigen::VectorXd sp = s, sm = s;
+    const double h = 1e-5;
+    sp[e] += h;
+    sm[e] -= h;
+    const double fd = (Value(scene.energy.get(), sp) - Value(scene.energy.get(), sm)) / (2 * h);
+    EXPECT_NEAR(gradient[e], fd, 1e-5 * std::abs(fd) + 1e-8 * scale) << "element " << e;
+  }
+}
+
+TEST(AsymmetryEnergy, ResidualsSquaredNormEqualsTheValue) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  for (unsigned trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd s = trial == 0 ? Eigen::VectorXd::Ones(scene.num_tets()) : RandomInterior(scene.num_tets(), trial);
+    Eigen::VectorXd r(scene.energy->num_residuals());
+    std::string error;
+    ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), nullptr, &error)) << error;
+    const double value = Value(scene.energy.get(), s);
+    EXPECT_NEAR(r.squaredNorm(), value, 1e-12 * value);
+  }
+}
+
+TEST(AsymmetryEnergy, ResidualJacobianGivesTheGradient) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 4);
+  const int m = scene.energy->num_residuals(), n = scene.num_tets();
+  Eigen::VectorXd r(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(m, n);
+  std::string error;
+  ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), J.data(), &error)) << error;
+  double value = 0;
+  Eigen::VectorXd gradient;
+  ASSERT_TRUE(scene.energy->Evaluate(s, &value, &gradient, &error)) << error;
+  const Eigen::VectorXd from_jacobian = 2.0 * J.transpose() * r;
+  EXPECT_LT((from_jacobian - gradient).norm(), 1e-9 * gradient.norm());
+}
+
+TEST(AsymmetryEnergy, GaussNewtonDiagonalWithManyProbesApproachesTheExactDiagonal) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  const Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.num_tets());
+  const int m = scene.energy->num_residuals(), n = scene.num_tets();
+  Eigen::VectorXd r(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(m, n);
+  std::string error;
+  ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), J.data(), &error)) << error;
+  const Eigen::VectorXd exact = 2.0 * J.colwise().squaredNorm().transpose();
+  Eigen::VectorXd estimate, rough;
+  ASSERT_TRUE(scene.energy->GaussNewtonDiagonal(s, 400, 5, &estimate, &error)) << error;
+  ASSERT_TRUE(scene.energy->GaussNewtonDiagonal(s, 4, 5, &rough, &error)) << error;
+  ASSERT_EQ(estimate.size(), n);
+  EXPECT_GE(estimate.minCoeff(), 0.0);
+  const double error_400 = (estimate - exact).norm() / exact.norm();
+  const double error_4 = (rough - exact).norm() / exact.norm();
+  EXPECT_LT(error_400, 0.15);
+  EXPECT_LT(error_400, error_4);
+  // Element by element, most are close.
+  int close = 0;
+  for (int e = 0; e < n; ++e) close += std::abs(estimate[e] - exact[e]) <= 0.3 * exact[e];
+  EXPECT_GT(close, 0.9 * n);
+  // Deterministic per seed.
+  Eigen::VectorXd again;
+  ASSERT_TRUE(scene.energy->GaussNewtonDiagonal(s, 400, 5, &again, &error)) << error;
+  EXPECT_EQ(again, estimate);
+}
+
+TEST(AsymmetryEnergy, IsUnchangedWhenLengthsAreScaledByAThousand) {
+  EnergyScene base;
+  ASSERT_TRUE(base.energy);
+  // The same training forces (free-dof vectors) on the scaled mesh: F(s) scales uniformly, the
+  // normalized value must not.
+  EnergyScene scaled(1000.0, 1e4, 6, &base.training);
+  ASSERT_TRUE(scaled.energy);
+  ASSERT_EQ(scaled.setup->dofs().num_free(), base.setup->dofs().num_free());
+  EXPECT_GT(std::abs(std::log10(scaled.energy->reference_value() / base.energy->reference_value())), 1.0);
+  for (unsigned trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd s = RandomInterior(base.num_tets(), 30 + trial);
+    double v0 = 0, v1 = 0;
+    Eigen::VectorXd g0, g1;
+    std::string error;
+    ASSERT_TRUE(base.energy->Evaluate(s, &v0, &g0, &error)) << error;
+    ASSERT_TRUE(scaled.energy->Evaluate(s, &v1, &g1, &error)) << error;
+    EXPECT_NEAR(v1, v0, 1e-8 * v0);
+    EXPECT_LT((g1 - g0).norm(), 1e-8 * g0.norm());
+  }
+}
+
+TEST(AsymmetryEnergy, IsUnchangedWhenTheModulusIsScaledByAMillion) {
+  EnergyScene base;
+  ASSERT_TRUE(base.energy);
+  EnergyScene stiff(1.0, 1e10, 6, &base.training);
+  ASSERT_TRUE(stiff.energy);
+  EXPECT_GT(std::abs(std::log10(stiff.energy->reference_value() / base.energy->reference_value())), 6.0);
+  const Eigen::VectorXd s = RandomInterior(base.num_tets(), 40);
+  double v0 = 0, v1 = 0;
+  Eigen::VectorXd g0, g1;
+  std::string error;
+  ASSERT_TRUE(base.energy->Evaluate(s, &v0, &g0, &error)) << error;
+  ASSERT_TRUE(stiff.energy->Evaluate(s, &v1, &g1, &error)) << error;
+  EXPECT_NEAR(v1, v0, 1e-8 * v0);
+  EXPECT_LT((g1 - g0).norm(), 1e-8 * g0.norm());
+}
+
+TEST(AsymmetryEnergy, IsUnchangedWhenTheTrainingForcesAreRecomputedInScaledUnits) {
+  // The whole chain (training modes, weights 1 / lambda) recomputed in other units.
+  EnergyScene base;
+  EnergyScene scaled(1000.0, 1e10);
+  ASSERT_TRUE(base.energy && scaled.energy);
+  const Eigen::VectorXd s = RandomInterior(base.num_tets(), 50);
+  double v0 = 0, v1 = 0;
+  Eigen::VectorXd g0, g1;
+  std::string error;
+  ASSERT_TRUE(base.energy->Evaluate(s, &v0, &g0, &error)) << error;
+  ASSERT_TRUE(scaled.energy->Evaluate(s, &v1, &g1, &error)) << error;
+  EXPECT_NEAR(v1, v0, 1e-6 * v0);
+  EXPECT_LT((g1 - g0).norm(), 1e-6 * g0.norm());
+}
+
+TEST(AsymmetryEnergy, ReportsAStiffnessThatIsNotPositiveDefinite) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  Eigen::VectorXd s = Eigen::VectorXd::Constant(scene.num_tets(), -1.0);
+  double value = 0;
+  Eigen::VectorXd gradient;
+  std::string error;
+  EXPECT_FALSE(scene.energy->Evaluate(s, &value, &gradient, &error));
+  EXPECT_FALSE(error.empty());
+  // And recovers at a valid point.
+  error.clear();
+  EXPECT_TRUE(scene.energy->Evaluate(Eigen::VectorXd::Ones(scene.num_tets()), &value, &gradient, &error)) << error;
+  EXPECT_NEAR(value, 1.0, 1e-13);
+}
+
+}  // namespace
+}  // namespace symmat

@@ -1,0 +1,3 @@
+symmat_add_test(test_scene
+  scene_config_test.cc
+  static_setup_test.cc)

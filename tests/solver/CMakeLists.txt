@@ -1,0 +1,3 @@
+symmat_add_test(test_solver
+  bounded_lbfgs_test.cc
+  optimize_stiffness_test.cc)

@@ -1,0 +1,177 @@
+#include "symmat/solver/optimize_stiffness.h"
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "symmat/fem/fixed_regions.h"
+#include "symmat/scene/evaluate_loads.h"
+#include "symmat/scene/scene_config.h"
+#include "symmat/symmetry/parse_symmetry.h"
+#include "symmat/symmetry/symmetric_loads.h"
+#include "tests/symmetry/symmetric_meshes.h"
+
+namespace symmat {
+namespace {
+
+// scenes/cuboid_1k.json, optionally with lengths scaled by `length` and the modulus by `modulus`.
+struct Cuboid {
+  SceneConfig config;
+  TetMesh mesh;
+  std::unique_ptr<SymmetryGroup> group;
+  std::unique_ptr<StaticSetup> setup;
+
+  explicit Cuboid(double length = 1.0, double modulus = 1.0) {
+    std::string error;
+    EXPECT_TRUE(ReadSceneConfig(testing::ScenePath("cuboid_1k.json"), &config, &error)) << error;
+    EXPECT_TRUE(ReadMesh(config.mesh_path, &mesh, nullptr, &error)) << error;
+    mesh.V *= length;
+    // reflection:0,0,0:1,0,0 and slab:0,0,0:1,0,0:0.3, in scaled lengths.
+    EXPECT_EQ(config.symmetry, "reflection:0,0,0:1,0,0");
+    EXPECT_EQ(config.fix, "slab:0,0,0:1,0,0:0.3");
+    EXPECT_TRUE(ParseSymmetry("reflection:0,0,0:1,0,0", &group, &error)) << error;
+    std::vector<FixedRegion> regions;
+    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:" + std::to_string(0.3 * length), &regions, &error)) << error;
+    MaterialParameters material = config.material;
+    material.youngs_modulus *= modulus;
+    setup = StaticSetup::Create(mesh, *group, regions, material, nullptr, &error);
+    EXPECT_TRUE(setup) << error;
+  }
+};
+
+StiffnessOptimizationOptions FastOptions(int iterations) {
+  StiffnessOptimizationOptions options;
+  options.max_iterations = iterations;
+  options.progress = false;
+  options.training.num_forces = 10;
+  return options;
+}
+
+// Boundary l2_rel of held-out loads at s.
+std::vector<double> HeldOutAsymmetry(const Cuboid& c, const Eigen::VectorXd& s) {
+  const std::vector<std::string> names = {"random:7", "random:8", "random:9", "down_ends", "outward", "gravity"};
+  Eigen::MatrixXd loads(3 * c.mesh.num_nodes(), names.size());
+  for (size_t j = 0; j < names.size(); ++j) {
+    SymmetricLoad load;
+    std::string error;
+    EXPECT_TRUE(MakeSymmetricLoad(names[j], c.mesh, *c.group, &load, &error)) << error;
+    loads.col(j) = DiscretizeLoad(c.mesh, load.density, c.setup->nodal_volumes());
+  }
+  std::vector<LoadEvaluation> evaluations;
+  std::string error;
+  EXPECT_TRUE(EvaluateLoads(*c.setup, s, loads, &evaluations, &error)) << error;
+  std::vector<double> l2;
+  for (const LoadEvaluation& e : evaluations) l2.push_back(e.boundary.l2_rel);
+  return l2;
+}
+
+void ExpectWithinBounds(const Eigen::VectorXd& s, const StiffnessOptimizationOptions& options) {
+  EXPECT_GE(s.minCoeff(), options.s_min);
+  EXPECT_LE(s.maxCoeff(), options.s_max);
+}
+
+TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  const StiffnessOptimizationOptions options = FastOptions(30);
+  StiffnessOptimizationResult result;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  EXPECT_TRUE(result.summary.success) << result.summary.message;
+  ASSERT_EQ(result.s.size(), c.mesh.num_tets());
+  ExpectWithinBounds(result.s, options);
+  EXPECT_NEAR(result.summary.initial_objective, 1.0, 1e-12);
+  EXPECT_LT(result.summary.final_objective, 0.7 * result.summary.initial_objective);
+  EXPECT_LT(result.final_asymmetry, 0.7);
+  EXPECT_NEAR(result.final_asymmetry + options.weight_reg * result.final_regularizer,
+              result.summary.final_objective, 1e-9);
+  EXPECT_EQ(result.training.F.cols(), 10);
+  const std::vector<double> before = HeldOutAsymmetry(c, Eigen::VectorXd::Ones(c.mesh.num_tets()));
+  const std::vector<double> after = HeldOutAsymmetry(c, result.s);
+  for (size_t j = 0; j < before.size(); ++j) {
+    EXPECT_LT(after[j], before[j]) << "held-out load " << j << ": " << before[j] << " -> " << after[j];
+  }
+}
+
+TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  // Few forces and boundary samples keep the dense Jacobian small (rows(S) solves each). Starting
+  // on the upper bound s = 1, Levenberg-Marquardt rejects its first few steps (ceres-solver issue
+  // 1056), and each costs about 2 s here (dense normal equations of #T = 1046), so 6 iterations.
+  StiffnessOptimizationOptions options = FastOptions(6);
+  options.solver = StiffnessSolver::kTrustRegion;
+  options.samples = TrainingSamples::kDomainBoundary;
+  options.training.num_forces = 4;
+  StiffnessOptimizationResult result;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  EXPECT_TRUE(result.summary.success) << result.summary.message;
+  ExpectWithinBounds(result.s, options);
+  EXPECT_NEAR(result.summary.initial_objective, 1.0, 1e-9);
+  EXPECT_LT(result.summary.final_objective, 0.9 * result.summary.initial_objective);
+  EXPECT_LT(result.final_asymmetry, 1.0);
+}
+
+TEST(OptimizeStiffness, GivesTheSameScalesWhenLengthsAndModulusAreRescaled) {
+  const StiffnessOptimizationOptions options = FastOptions(20);
+  std::string error;
+  const Cuboid base;
+  StiffnessOptimizationResult reference;
+  ASSERT_TRUE(OptimizeStiffness(*base.setup, options, &reference, &error)) << error;
+  for (const auto& [length, modulus] : std::vector<std::pair<double, double>>{{1000.0, 1.0}, {1.0, 1e6}}) {
+    const Cuboid scaled(length, modulus);
+    ASSERT_TRUE(scaled.setup);
+    StiffnessOptimizationResult result;
+    ASSERT_TRUE(OptimizeStiffness(*scaled.setup, options, &result, &error)) << error;
+    EXPECT_EQ(result.summary.iterations, reference.summary.iterations) << "length x" << length << ", E x" << modulus;
+    EXPECT_LT((result.s - reference.s).norm(), 1e-6 * reference.s.norm())
+        << "length x" << length << ", E x" << modulus << ": |ds|_inf = "
+        << (result.s - reference.s).lpNorm<Eigen::Infinity>();
+  }
+}
+
+TEST(OptimizeStiffness, IsDeterministic) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  const StiffnessOptimizationOptions options = FastOptions(15);
+  StiffnessOptimizationResult a, b;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &a, &error)) << error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &b, &error)) << error;
+  EXPECT_EQ(a.s, b.s);  // bit-identical
+  EXPECT_EQ(a.summary.objective_history, b.summary.objective_history);
+}
+
+TEST(OptimizeStiffness, RejectsInvalidBoundsWithAMessage) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  StiffnessOptimizationResult result;
+  for (const auto& [s_min, s_max] : std::vector<std::pair<double, double>>{{0.5, 0.2}, {0.0, 1.0}, {0.01, 0.9}}) {
+    StiffnessOptimizationOptions options = FastOptions(6);
+    options.s_min = s_min;
+    options.s_max = s_max;
+    std::string error;
+    EXPECT_FALSE(OptimizeStiffness(*c.setup, options, &result, &error)) << s_min << " " << s_max;
+    EXPECT_NE(error.find("s_min"), std::string::npos) << error;
+  }
+  StiffnessOptimizationOptions options = FastOptions(6);
+  options.weight_reg = -1;
+  std::string error;
+  EXPECT_FALSE(OptimizeStiffness(*c.setup, options, &result, &error));
+  EXPECT_NE(error.find("weight_reg"), std::string::npos) << error;
+}
+
+TEST(OptimizeStiffness, ReportsTooManyTrainingForces) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  StiffnessOptimizationOptions options = FastOptions(6);
+  options.training.num_forces = 3 * c.mesh.num_nodes();
+  StiffnessOptimizationResult result;
+  std::string error;
+  EXPECT_FALSE(OptimizeStiffness(*c.setup, options, &result, &error));
+  EXPECT_NE(error.find("training forces"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace symmat

@@ -1,0 +1,9 @@
+symmat_add_test(test_symmetry
+  asymmetry_metrics_test.cc
+  asymmetry_operator_test.cc
+  fundamental_domain_test.cc
+  parse_symmetry_test.cc
+  point_locator_test.cc
+  static_response_test.cc
+  symmetric_loads_test.cc
+  symmetry_group_test.cc)

@@ -1,0 +1,161 @@
+#include "symmat/symmetry/symmetric_loads.h"
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "symmat/fem/nodal_weights.h"
+#include "symmat/symmetry/builtin_groups.h"
+#include "tests/symmetry/symmetric_meshes.h"
+
+namespace symmat {
+namespace {
+
+::testing::AssertionResult HasText(const std::string& message, const std::string& text) {
+  if (message.find(text) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << message << "' does not contain '" << text << "'";
+}
+
+std::string LoadError(const std::string& name, const TetMesh& mesh, const SymmetryGroup& group) {
+  SymmetricLoad load;
+  std::string error;
+  EXPECT_FALSE(MakeSymmetricLoad(name, mesh, group, &load, &error)) << name;
+  return error;
+}
+
+TEST(MakeSymmetricLoad, RejectsAnUnknownName) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "unknown load 'wind'"));
+  EXPECT_TRUE(HasText(LoadError("", mesh, mirror), "unknown load"));
+  EXPECT_TRUE(HasText(LoadError("Gravity", mesh, mirror), "unknown load"));
+}
+
+TEST(MakeSymmetricLoad, RejectsARandomLoadWithoutAValidSeed) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  for (const std::string name : {"random:", "random:x", "random:-1", "random:1.5", "random:1234567890"}) {
+    EXPECT_TRUE(HasText(LoadError(name, mesh, mirror), "random:SEED")) << name;
+  }
+}
+
+TEST(MakeSymmetricLoad, RejectsSpinForAReflection) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const std::string error = LoadError("spin", mesh, Reflection({0, 0, 0}, {1, 0, 0}));
+  EXPECT_TRUE(HasText(error, "spin")) << error;
+  // Two mirrors have an axis, but spin is antisymmetric under either mirror.
+  const std::string error2 = LoadError("spin", testing::TwiceMirroredQuarterBox(), testing::TwoPerpendicularMirrors());
+  EXPECT_TRUE(HasText(error2, "not symmetric")) << error2;
+}
+
+TEST(MakeSymmetricLoad, RejectsGravityAlongAMirrorNormal) {
+  const TetMesh mesh = testing::MakeBoxMesh({-0.5, -0.5, -1}, {0.5, 0.5, 1}, 2, 2, 4);
+  const std::string error = LoadError("gravity", mesh, Reflection({0, 0, 0}, {0, 0, 1}));
+  EXPECT_TRUE(HasText(error, "'gravity' is not symmetric")) << error;
+  // Nor about a rotation axis that is not vertical.
+  EXPECT_TRUE(HasText(LoadError("gravity", mesh, CyclicRotation({0, 0, 0}, {1, 0, 0}, 3)), "not symmetric"));
+}
+
+TEST(SymmetricLoadNames, ListsTheLoadsEachGroupAllows) {
+  const TetMesh box = testing::MirroredHalfBox();
+  EXPECT_EQ(SymmetricLoadNames(box, Reflection({0, 0, 0}, {1, 0, 0})),
+            (std::vector<std::string>{"gravity", "down_ends", "outward"}));
+  EXPECT_EQ(SymmetricLoadNames(testing::RotatedAnnularWedge(5), CyclicRotation({0, 0, 0}, {0, 0, 1}, 5)),
+            (std::vector<std::string>{"gravity", "down_ends", "outward", "spin"}));
+}
+
+TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
+  struct Case {
+    TetMesh mesh;
+    std::unique_ptr<SymmetryGroup> group;
+  };
+  std::vector<Case> cases;
+  cases.push_back({testing::MirroredHalfBox(), std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
+  cases.push_back({testing::RotatedQuadrantBox(), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4)});
+  cases.push_back({testing::RotatedAnnularWedge(5), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
+  cases.push_back({testing::TwiceMirroredQuarterBox(), std::make_unique<testing::TwoPerpendicularMirrors>()});
+  cases.push_back({testing::TwiceMirroredQuarterBox(), std::make_unique<Dihedral>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2, Eigen::Vector3d::UnitX())});
+  cases.push_back({testing::ReadSceneMesh("cuboid_1k.msh"), std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
+  cases.push_back({testing::ReadSceneMesh("fan5_3k.msh"), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
+  // Off-origin geometry: a mirror plane x = 3 with an oblique normal on a shifted mesh.
+  {
+    TetMesh shifted = testing::MirroredHalfBox();
+    shifted.V.rowwise() += Eigen::RowVector3d(3, 1, -2);
+    cases.push_back({shifted, std::make_unique<Reflection>(Eigen::Vector3d(3, 1, -2), Eigen::Vector3d::UnitX())});
+  }
+  for (const Case& c : cases) {
+    std::vector<std::string> names = SymmetricLoadNames(c.mesh, *c.group);
+    EXPECT_GE(names.size(), 2u) << c.group->Name();
+    for (const char* random : {"random:0", "random:1", "random:42", "random:999999999"}) names.push_back(random);
+    for (const std::string& name : names) {
+      SymmetricLoad load;
+      std::string error;
+      ASSERT_TRUE(MakeSymmetricLoad(name, c.mesh, *c.group, &load, &error)) << error;
+      EXPECT_EQ(load.name, name);
+      EXPECT_LT(LoadSymmetryDefect(c.mesh, *c.group, load.density), 1e-12) << c.group->Name() << " " << name;
+      // Not trivially zero.
+      const Eigen::VectorXd f = DiscretizeLoad(c.mesh, load.density, NodalVolumes(c.mesh));
+      EXPECT_GT(f.norm(), 0) << name;
+    }
+  }
+}
+
+TEST(LoadSymmetryDefect, DetectsAnAsymmetricDensity) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  // A uniform push along the mirror normal is antisymmetric: defect 2.
+  EXPECT_NEAR(LoadSymmetryDefect(mesh, mirror, [](const Eigen::Vector3d&) { return Eigen::Vector3d(1, 0, 0); }),
+              2.0, 1e-12);
+  EXPECT_GT(LoadSymmetryDefect(mesh, mirror, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, 0, x.x()); }), 0.5);
+}
+
+TEST(MakeSymmetricLoad, GivesTheSameRandomLoadForTheSameSeedAndADifferentOneForAnother) {
+  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  auto forces = [&](const std::string& name) {
+    SymmetricLoad load;
+    std::string error;
+    EXPECT_TRUE(MakeSymmetricLoad(name, mesh, mirror, &load, &error)) << error;
+    return DiscretizeLoad(mesh, load.density, volumes);
+  };
+  const Eigen::VectorXd a = forces("random:7"), b = forces("random:7"), c = forces("random:8");
+  EXPECT_EQ(a, b);
+  EXPECT_GT((a - c).norm(), 0.1 * a.norm());
+  EXPECT_GT((forces("random:0") - a).norm(), 0.1 * a.norm());
+}
+
+TEST(DiscretizeLoad, MultipliesTheDensityByTheNodalVolume) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  const Eigen::VectorXd f = DiscretizeLoad(mesh, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x.x(), 2, 0); }, volumes);
+  ASSERT_EQ(f.size(), 3 * mesh.num_nodes());
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    EXPECT_DOUBLE_EQ(f[3 * n], mesh.V(n, 0) * volumes[n]);
+    EXPECT_DOUBLE_EQ(f[3 * n + 1], 2 * volumes[n]);
+    EXPECT_EQ(f[3 * n + 2], 0.0);
+  }
+  // A uniform density gives the total volume as the total force.
+  const Eigen::VectorXd g = DiscretizeLoad(mesh, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, -1); }, volumes);
+  EXPECT_NEAR(g.sum(), -TetVolumes(mesh).sum(), 1e-12);
+}
+
+TEST(MakeSymmetricLoad, PutsTheEndLoadsOnlyOnTheOuterQuarter) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  for (const std::string name : {"down_ends", "outward"}) {
+    SymmetricLoad load;
+    std::string error;
+    ASSERT_TRUE(MakeSymmetricLoad(name, mesh, mirror, &load, &error)) << error;
+    EXPECT_EQ(load.density({0.5, 0, 0}).norm(), 0.0) << name;
+    EXPECT_GT(load.density({0.95, 0, 0}).norm(), 0.5) << name;
+  }
+  SymmetricLoad outward;
+  std::string error;
+  ASSERT_TRUE(MakeSymmetricLoad("outward", mesh, mirror, &outward, &error));
+  EXPECT_GT(outward.density({0.95, 0, 0}).x(), 0);
+  EXPECT_LT(outward.density({-0.95, 0, 0}).x(), 0);
+}
+
+}  // namespace
+}  // namespace symmat
