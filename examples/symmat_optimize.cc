@@ -37,7 +37,7 @@ DEFINE_string(samples, "volume",
 DEFINE_string(force_model, "density",
               "Training forces. Options are: density (mode read as a force density, f = W_v z), "
               "nodal (mode used as nodal forces, as in the paper).");
-DEFINE_int32(num_probe_loads, 0, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
+DEFINE_int32(num_probe_loads, 30, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",

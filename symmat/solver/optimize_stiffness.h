@@ -37,7 +37,7 @@ struct StiffnessOptimizationOptions {
   TrainingSamples samples = TrainingSamples::kDomainVolume;
   // Probe loads: num_probe_loads smooth symmetric bumps (loads "bump:1", "bump:2", ...), each
   // weighted by its relative asymmetry; the group's share of F(1) is probe_share (the modes' is 1).
-  int num_probe_loads = 0;
+  int num_probe_loads = 30;
   double probe_share = 1.0;
   double weight_reg = 0.1;
   double s_min = 0.01;
