@@ -1,8 +1,12 @@
-// Micro-benchmarks of the per-iteration FEM cost floor (METHOD.md section 10): re-assembly of
-// K(s), its numeric factorization with the symbolic analysis done once, and one block solve with
-// 40 right-hand sides, on structured 2:1:1 boxes of about 1k, 5k and 20k tets clamped at x = 0.
+// Micro-benchmarks of the per-iteration FEM cost floor (METHOD.md section 10) on gmsh meshes:
+// re-assembly of K(s) at a random s, its numeric factorization (symbolic analysis done once),
+// and block solves with 1, 40 and N right-hand sides (N: the real training set, 40 modes + 30
+// probe loads), on the free dofs of a scene (its fixed regions clamped).
 //
-// Run: bm_fem --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// Scenes: the committed cuboid_1k, cuboid_5k and cuboid_12k, or the comma-separated scene files
+// in SYMMAT_BENCH_SCENES (scripts/run_benchmarks.sh passes a generated series).
+//
+// Run: bm_fem --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
 
@@ -10,95 +14,59 @@
 #include <memory>
 #include <string>
 
-#include "symmat/fem/dof_map.h"
+#include "benchmarks/bench_scene.h"
 #include "symmat/fem/sparse_cholesky.h"
-#include "symmat/fem/stiffness_assembler.h"
-#include "symmat/fem/tet_geometry.h"
-#include "symmat/mesh/tet_mesh.h"
 
 namespace symmat {
 namespace {
 
-// The box [0, 2] x [0, 1] x [0, 1] in nx x ny x nz cells of 6 tets around each cell's main
-// diagonal, positively oriented.
-TetMesh StructuredBox(int nx, int ny, int nz) {
-  TetMesh mesh;
-  auto node = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-  mesh.V.resize((nx + 1) * (ny + 1) * (nz + 1), 3);
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i)
-        mesh.V.row(node(i, j, k)) << 2.0 * i / nx, 1.0 * j / ny, 1.0 * k / nz;
-  // Paths from corner (0,0,0) to (1,1,1) along the axes in every order.
-  const int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  mesh.T.resize(6 * nx * ny * nz, 4);
-  int t = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        for (const auto& order : kOrders) {
-          int corner[3] = {i, j, k};
-          mesh.T(t, 0) = node(i, j, k);
-          for (int step = 0; step < 3; ++step) {
-            ++corner[order[step]];
-            mesh.T(t, step + 1) = node(corner[0], corner[1], corner[2]);
-          }
-          if (TetVolume(TetCorners(mesh, t)) < 0) std::swap(mesh.T(t, 2), mesh.T(t, 3));
-          ++t;
-        }
-  return mesh;
-}
-
-// Everything one size needs, built once per process.
+// Everything one scene needs, built once per process.
 struct Problem {
-  TetMesh mesh;
-  std::unique_ptr<StiffnessAssembler> assembler;
+  std::unique_ptr<bench::BenchScene> scene;
   Eigen::VectorXd s;
   Eigen::SparseMatrix<double> K;
   SparseCholesky cholesky;
-  Eigen::MatrixXd B;
+  Eigen::MatrixXd B1, B40, BN;
 };
 
-const int kCells[3][3] = {{8, 5, 4}, {14, 8, 8}, {22, 13, 12}};  // 960, 5376, 20592 tets
-
-Problem& GetProblem(int size_index) {
-  static std::map<int, std::unique_ptr<Problem>> problems;
-  std::unique_ptr<Problem>& problem = problems[size_index];
+Problem& GetProblem(const std::string& path) {
+  static std::map<std::string, std::unique_ptr<Problem>> problems;
+  std::unique_ptr<Problem>& problem = problems[path];
   if (problem) return *problem;
   problem.reset(new Problem);
-  const int* cells = kCells[size_index];
-  problem->mesh = StructuredBox(cells[0], cells[1], cells[2]);
-  std::vector<bool> fixed(problem->mesh.num_nodes());
-  for (int n = 0; n < problem->mesh.num_nodes(); ++n) fixed[n] = problem->mesh.V(n, 0) == 0.0;
-  problem->assembler.reset(new StiffnessAssembler(
-      problem->mesh, MakeDofMap(problem->mesh.num_nodes(), fixed), 1e4, 0.3));
+  problem->scene = bench::LoadBenchScene(path);
+  const StiffnessAssembler& assembler = problem->scene->setup->assembler();
   std::srand(1);
-  problem->s = (Eigen::VectorXd::Random(problem->mesh.num_tets()).array() * 0.495 + 0.505).matrix();
-  problem->assembler->Assemble(problem->s, &problem->K);
+  problem->s = (Eigen::VectorXd::Random(assembler.num_tets()).array() * 0.495 + 0.505).matrix();
+  assembler.Assemble(problem->s, &problem->K);
   std::string error;
   CHECK(problem->cholesky.Analyze(problem->K, &error)) << error;
   CHECK(problem->cholesky.Factorize(problem->K, &error)) << error;
-  problem->B = Eigen::MatrixXd::Random(problem->K.rows(), 40);
+  problem->B1 = Eigen::MatrixXd::Random(problem->K.rows(), 1);
+  problem->B40 = Eigen::MatrixXd::Random(problem->K.rows(), 40);
+  problem->BN = Eigen::MatrixXd::Random(problem->K.rows(), 70);
   return *problem;
 }
 
 void SetCounters(benchmark::State& state, const Problem& problem) {
-  state.counters["tets"] = problem.mesh.num_tets();
-  state.counters["free_dofs"] = problem.K.rows();
+  state.counters["tets"] = problem.scene->mesh.num_tets();
+  state.counters["free_dofs"] = static_cast<double>(problem.K.rows());
   state.counters["nnz_L"] = static_cast<double>(problem.cholesky.factor_nnz());
+  state.counters["rhs"] = 0;  // every run has every counter (the CSV reporter needs it)
 }
 
-void BM_Assemble(benchmark::State& state) {
-  Problem& problem = GetProblem(static_cast<int>(state.range(0)));
+void BM_Assemble(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path);
+  const StiffnessAssembler& assembler = problem.scene->setup->assembler();
   for (auto _ : state) {
-    problem.assembler->Assemble(problem.s, &problem.K);
+    assembler.Assemble(problem.s, &problem.K);
     benchmark::DoNotOptimize(problem.K.valuePtr());
   }
   SetCounters(state, problem);
 }
 
-void BM_NumericFactorization(benchmark::State& state) {
-  Problem& problem = GetProblem(static_cast<int>(state.range(0)));
+void BM_NumericFactorization(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path);
   std::string error;
   for (auto _ : state) {
     CHECK(problem.cholesky.Factorize(problem.K, &error)) << error;
@@ -106,22 +74,53 @@ void BM_NumericFactorization(benchmark::State& state) {
   SetCounters(state, problem);
 }
 
-void BM_BlockSolve40(benchmark::State& state) {
-  Problem& problem = GetProblem(static_cast<int>(state.range(0)));
+void BlockSolve(benchmark::State& state, const std::string& path, int columns) {
+  Problem& problem = GetProblem(path);
+  const Eigen::MatrixXd& B = columns == 1 ? problem.B1 : columns == 40 ? problem.B40 : problem.BN;
   std::string error;
   Eigen::MatrixXd X;
   for (auto _ : state) {
-    CHECK(problem.cholesky.Solve(problem.B, &X, &error)) << error;
+    CHECK(problem.cholesky.Solve(B, &X, &error)) << error;
     benchmark::DoNotOptimize(X.data());
   }
   SetCounters(state, problem);
+  state.counters["rhs"] = static_cast<double>(B.cols());
 }
 
-BENCHMARK(BM_Assemble)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NumericFactorization)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BlockSolve40)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+void BM_Solve1(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 1); }
+void BM_BlockSolve40(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 40); }
+void BM_BlockSolve70(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 70); }
+
+std::string SceneName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.rfind(".json");
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
 
 }  // namespace
 }  // namespace symmat
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  google::InitGoogleLogging(argv[0]);
+  using namespace symmat;
+  const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
+  const std::vector<std::string> paths = bench::ScenePaths(
+      "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
+  using Kernel = void (*)(benchmark::State&, const std::string&);
+  const std::pair<const char*, Kernel> kernels[] = {
+      {"BM_Assemble", BM_Assemble},         {"BM_NumericFactorization", BM_NumericFactorization},
+      {"BM_Solve1", BM_Solve1},             {"BM_BlockSolve40", BM_BlockSolve40},
+      {"BM_BlockSolve70", BM_BlockSolve70}};
+  for (const auto& kernel : kernels) {
+    for (const std::string& path : paths) {
+      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(), kernel.second, path)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

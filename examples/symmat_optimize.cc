@@ -20,6 +20,7 @@
 
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
+#include "examples/cli/mass_step.h"
 #include "symmat/solver/optimize_stiffness.h"
 
 DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
@@ -46,6 +47,19 @@ DEFINE_string(train_on_loads, "scene",
 DEFINE_int32(num_held_out, 20, "Random smooth symmetric loads (seeds 1001...) for the held-out report.");
 DEFINE_bool(progress, true, "Print one line per iteration.");
 
+// Mass step for dynamics (issue 5, METHOD.md section 7), opt-in.
+DEFINE_bool(optimize_mass, false,
+            "After the stiffness, optimize per-node mass scales r for symmetric rest-state accelerations "
+            "(M(r) + h^2 K(s)) a = f; adds point data mass_scale and mass_time_step to --output.");
+DEFINE_double(mass_time_step, 0.01, "Time step h the mass scale is trained for (it holds at this h only).");
+DEFINE_double(r_min, 0.2, "Lower bound of the mass scale.");
+DEFINE_double(r_max, 5.0, "Upper bound of the mass scale.");
+DEFINE_double(mass_weight_fidelity, 1.0, "Weight of the fidelity to the unscaled training accelerations.");
+DEFINE_double(mass_weight_reg, 0.01, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
+DEFINE_int32(mass_random_loads, 40, "Training loads random:1... (must stay below the held-out 1001).");
+DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
+DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");
+
 namespace {
 
 using namespace symmat;
@@ -55,7 +69,7 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-bool ParseOptions(const cli::LoadedScene& scene, StiffnessOptimizationOptions* options, std::string* error) {
+bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->training.num_forces = FLAGS_num_forces;
   options->weight_reg = FLAGS_weight_reg;
   options->s_min = FLAGS_s_min;
@@ -99,7 +113,6 @@ bool ParseOptions(const cli::LoadedScene& scene, StiffnessOptimizationOptions* o
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
-  (void)scene;
   return true;
 }
 
@@ -115,7 +128,7 @@ int main(int argc, char** argv) {
   std::string error;
   cli::LoadedScene scene;
   StiffnessOptimizationOptions options;
-  if (!cli::LoadScene(&scene, &error) || !ParseOptions(scene, &options, &error)) return Fail(error);
+  if (!cli::LoadScene(&scene, &error) || !ParseOptions(&options, &error)) return Fail(error);
 
   // Named loads (the scene's) and held-out random loads, evaluated before and after.
   std::vector<std::string> names;
@@ -194,6 +207,24 @@ int main(int argc, char** argv) {
     }
     std::printf("wrote %s\n", FLAGS_output.c_str());
   }
+  // --- Mass step (--optimize_mass): rest-state acceleration asymmetry before and after on the
+  // same loads, mass_scale added to --output.
+  if (FLAGS_optimize_mass) {
+    MassOptimizationOptions mass_options;
+    mass_options.time_step = FLAGS_mass_time_step;
+    mass_options.r_min = FLAGS_r_min;
+    mass_options.r_max = FLAGS_r_max;
+    mass_options.weight_fidelity = FLAGS_mass_weight_fidelity;
+    mass_options.weight_reg = FLAGS_mass_weight_reg;
+    mass_options.num_random_loads = FLAGS_mass_random_loads;
+    mass_options.num_bump_loads = FLAGS_mass_bump_loads;
+    mass_options.max_iterations = FLAGS_mass_max_iterations;
+    mass_options.progress = FLAGS_progress;
+    if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output, &report, &error)) {
+      return Fail("--optimize_mass: " + error);
+    }
+  }
+  // --- end of the mass step.
   if (!FLAGS_report.empty()) {
     if (!cli::WriteJson(FLAGS_report, report, &error)) return Fail("--report: " + error);
     std::printf("wrote %s\n", FLAGS_report.c_str());

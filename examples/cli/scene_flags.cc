@@ -1,6 +1,12 @@
 #include "examples/cli/scene_flags.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "symmat/io/read_mesh.h"
@@ -90,10 +96,41 @@ bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* erro
   return true;
 }
 
+// Checks before any work that an output flag names a file that can be written: its folder
+// exists and is writable and the path is not a folder. A run that optimizes for minutes and
+// then cannot write its result is a poor way to learn of a typo. (The write itself is atomic,
+// see WriteFileAtomically(), so a later failure still leaves nothing behind.)
+bool CheckOutputPath(const char* flag, const std::string& path, std::string* error) {
+  if (path.empty()) return true;
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct stat info;
+  std::string reason;
+  if (slash + 1 == path.size()) {
+    reason = "it names a folder, not a file";
+  } else if (stat(dir.c_str(), &info) != 0) {
+    reason = "folder " + dir + ": " + std::strerror(errno);
+  } else if (!S_ISDIR(info.st_mode)) {
+    reason = dir + " is not a folder";
+  } else if (access(dir.c_str(), W_OK | X_OK) != 0) {
+    reason = "folder " + dir + ": " + std::strerror(errno);
+  } else if (stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    reason = "it is a folder";
+  }
+  if (reason.empty()) return true;
+  *error = std::string("--") + flag + "=" + path + ": cannot write the file: " + reason;
+  return false;
+}
+
 }  // namespace
 
 bool LoadScene(LoadedScene* scene, std::string* error) {
   SceneConfig& config = scene->config;
+  VtuEncoding encoding;
+  if (!CheckOutputPath("output", FLAGS_output, error) || !CheckOutputPath("report", FLAGS_report, error) ||
+      !ParseEncoding(FLAGS_vtu_encoding, &encoding, error)) {
+    return false;
+  }
   const bool scene_given = FlagSet("scene") || !(FlagSet("mesh") && FlagSet("symmetry") && FlagSet("fix"));
   if (scene_given && !ReadSceneConfig(FLAGS_scene, &config, error)) {
     *error = "--scene: " + *error;

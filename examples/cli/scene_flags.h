@@ -45,7 +45,8 @@ struct LoadedScene {
   Eigen::VectorXd mass_scale;       // from --material point data, or ones
 };
 
-// Reads the scene file, applies the flags, reads the mesh and --material, builds the setup.
+// Checks that --output and --report can be written and --vtu_encoding is known (before any work),
+// then reads the scene file, applies the flags, reads the mesh and --material, builds the setup.
 // Prints notes and warnings to stderr.
 bool LoadScene(LoadedScene* scene, std::string* error);
 

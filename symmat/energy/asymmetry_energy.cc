@@ -135,8 +135,8 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   Eigen::MatrixXd B;
   const Eigen::SparseMatrix<double> rhs = St_ * sqrt_w.asDiagonal();
   if (!cholesky_.Solve(Eigen::MatrixXd(rhs), &B, error)) return false;
-  // Row-major (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
+  // (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
+  Eigen::Map<Eigen::MatrixXd> J(
       jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
   const Eigen::MatrixXd Ut = U_.transpose(), Bt = B.transpose();
 #pragma omp parallel

@@ -50,7 +50,8 @@ class AsymmetryEnergy {
                            Eigen::VectorXd* diagonal, std::string* error);
 
   // Residuals r_i = sqrt(w_i / F(1)) W^{1/2} S u_i(s), stacked (N rows(S)), and, if jacobian is
-  // not null, their dense Jacobian (N rows(S) by #T, row-major as Ceres wants it). The Jacobian
+  // not null, their dense Jacobian (N rows(S) by #T, column-major: one element's column is
+  // contiguous, as a Ceres parameter block of size 1 wants it). The Jacobian
   // costs rows(S) extra solves: for small scenes only.
   bool EvaluateResiduals(const Eigen::VectorXd& s, double* residuals, double* jacobian, std::string* error);
 

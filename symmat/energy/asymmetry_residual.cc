@@ -1,5 +1,6 @@
 #include "symmat/energy/asymmetry_residual.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <glog/logging.h>
@@ -45,7 +46,7 @@ bool AsymmetryResidual::Evaluate(double const* const* parameters, double* residu
   const int rows = num_residuals();
   for (int e = 0; e < num_tets; ++e) {
     if (jacobians[e] == nullptr) continue;
-    for (int r = 0; r < rows; ++r) jacobians[e][r] = jacobian_[static_cast<size_t>(r) * num_tets + e];
+    std::copy_n(jacobian_.data() + static_cast<size_t>(e) * rows, rows, jacobians[e]);
   }
   return true;
 }

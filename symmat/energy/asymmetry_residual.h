@@ -30,7 +30,7 @@ class AsymmetryResidual : public ceres::CostFunction {
  private:
   explicit AsymmetryResidual(AsymmetryEnergy* energy);
   AsymmetryEnergy* energy_;
-  mutable std::vector<double> jacobian_;  // dense row-major scratch
+  mutable std::vector<double> jacobian_;  // dense column-major scratch
 };
 
 }  // namespace symmat

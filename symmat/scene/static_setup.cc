@@ -1,7 +1,10 @@
 #include "symmat/scene/static_setup.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 #include "symmat/fem/nodal_weights.h"
 #include "symmat/fem/sparse_cholesky.h"
@@ -38,6 +41,74 @@ bool CheckFixedRegionsSymmetric(const TetMesh& mesh, const SymmetryGroup& group,
   return true;
 }
 
+// Whether the fixed nodes hold every rigid motion of every connected piece of the mesh: each
+// piece (tets connected through shared nodes) needs fixed nodes that do not all lie on one line,
+// or a rotation about that line (or a translation, with none) is free and K is singular. A
+// singular K may still "factorize" with rounding-sized pivots and give garbage displacements,
+// so this is an input error (METHOD.md section 4), reported before any factorization.
+bool CheckSupportsHoldRigidMotions(const TetMesh& mesh, const std::vector<bool>& node_is_fixed,
+                                   double diagonal, std::string* error) {
+  std::vector<int> parent(mesh.num_nodes());
+  for (int n = 0; n < mesh.num_nodes(); ++n) parent[n] = n;
+  auto find = [&parent](int n) {
+    while (parent[n] != n) n = parent[n] = parent[parent[n]];
+    return n;
+  };
+  for (int t = 0; t < mesh.num_tets(); ++t) {
+    for (int a = 1; a < 4; ++a) {
+      const int r0 = find(mesh.T(t, 0)), r1 = find(mesh.T(t, a));
+      if (r0 != r1) parent[std::max(r0, r1)] = std::min(r0, r1);
+    }
+  }
+  // Per piece (keyed by its root): the number of tets, and the fixed nodes' count, sum and
+  // second moment, from which the spread of the fixed nodes across any line follows.
+  struct Piece {
+    int num_tets = 0, num_fixed = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+  };
+  std::vector<Piece> pieces(mesh.num_nodes());
+  for (int t = 0; t < mesh.num_tets(); ++t) ++pieces[find(mesh.T(t, 0))].num_tets;
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    if (!node_is_fixed[n]) continue;
+    Piece& p = pieces[find(n)];
+    const Eigen::Vector3d x = mesh.V.row(n).transpose();
+    ++p.num_fixed;
+    p.sum += x;
+    p.moment += x * x.transpose();
+  }
+  int num_pieces = 0;
+  for (int n = 0; n < mesh.num_nodes(); ++n) num_pieces += find(n) == n && pieces[n].num_tets > 0;
+  for (int root = 0; root < mesh.num_nodes(); ++root) {
+    const Piece& p = pieces[root];
+    if (find(root) != root || p.num_tets == 0) continue;
+    double spread = 0;  // the second largest standard deviation of the fixed nodes' positions
+    if (p.num_fixed > 1) {
+      const Eigen::Vector3d mean = p.sum / p.num_fixed;
+      const Eigen::Matrix3d covariance = p.moment / p.num_fixed - mean * mean.transpose();
+      const Eigen::Vector3d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+      spread = std::sqrt(std::max(lambda[1], 0.0));
+    }
+    if (spread > 1e-9 * diagonal) continue;
+    std::ostringstream msg;
+    msg << "the fixed nodes leave the stiffness K singular: ";
+    if (num_pieces > 1) {
+      msg << "the piece of the mesh (" << num_pieces << " disconnected pieces) with node " << root << " and "
+          << p.num_tets << " tets has ";
+    }
+    if (p.num_fixed == 0) {
+      msg << (num_pieces > 1 ? "no fixed node, so it can move freely" : "no fixed node");
+    } else {
+      msg << p.num_fixed << " fixed node" << (p.num_fixed > 1 ? "s, all on one line," : ",")
+          << " so it can rotate freely about " << (p.num_fixed > 1 ? "that line" : "that node");
+    }
+    msg << ". Fix a region that catches nodes not on one line";
+    *error = msg.str();
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const SymmetryGroup& group,
@@ -60,6 +131,7 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   setup->boundary_ = ExtractBoundarySurface(mesh);
   if (!SelectFixedNodes(mesh, fixed_regions, &setup->node_is_fixed_, error)) return nullptr;
   if (!CheckFixedRegionsSymmetric(mesh, group, fixed_regions, setup->node_is_fixed_, error)) return nullptr;
+  if (!CheckSupportsHoldRigidMotions(mesh, setup->node_is_fixed_, diagonal, error)) return nullptr;
   setup->locator_ = std::make_unique<PointLocator>(mesh, setup->boundary_.F);
 
   // How far the boundary is from invariant: images of boundary nodes that leave the mesh.

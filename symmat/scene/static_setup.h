@@ -12,7 +12,9 @@
 //
 // Create() rejects input a user can get wrong: a group that is not a group, a mesh whose boundary
 // is far from invariant under it (an error above 5% of the bounding-box diagonal, a warning
-// above 0.5%), fixed regions that catch no node or are not symmetric under the group.
+// above 0.5%), fixed regions that catch no node or are not symmetric under the group, and fixed
+// nodes that leave K singular (a connected piece of the mesh without fixed nodes, or with all of
+// its fixed nodes on one line).
 #ifndef SYMMAT_SCENE_STATIC_SETUP_H_
 #define SYMMAT_SCENE_STATIC_SETUP_H_
 

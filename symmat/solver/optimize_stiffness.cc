@@ -53,7 +53,8 @@ bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  solver_options.linear_solver_type = ceres::CGNR;
+  solver_options.preconditioner_type = ceres::JACOBI;
   solver_options.max_num_iterations = options.max_iterations;
   solver_options.function_tolerance = options.tolerance;
   solver_options.parameter_tolerance = options.tolerance;
@@ -216,7 +217,9 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
                              Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
     }
     if (options.progress) {
+      // Every iteration up to 10, then every 10th.
       lbfgs.callback = [opt_start](int iteration, double objective, double pg, int active) {
+        if (iteration > 10 && iteration % 10 != 0) return true;
         std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
                      iteration, objective, pg, active, SecondsSince(opt_start));
         return true;

@@ -51,7 +51,7 @@ struct StiffnessOptimizationOptions {
   // weighted like the probe loads, with their group's share known_share.
   Eigen::MatrixXd known_loads;
   double known_share = 1.0;
-  // Print one progress line per iteration to stderr.
+  // Print progress lines to stderr (every iteration up to 10, then every 10th).
   bool progress = true;
   // Trust region: refuse residual forms with a Jacobian larger than this.
   int64_t max_jacobian_entries = 40'000'000;

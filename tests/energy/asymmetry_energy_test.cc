@@ -86,7 +86,7 @@ TEST(AsymmetryEnergy, ResidualJacobianGivesTheGradient) {
   const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 4);
   const int m = scene.energy->num_residuals(), n = scene.num_tets();
   Eigen::VectorXd r(m);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(m, n);
+  Eigen::MatrixXd J(m, n);
   std::string error;
   ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), J.data(), &error)) << error;
   double value = 0;
@@ -102,7 +102,7 @@ TEST(AsymmetryEnergy, GaussNewtonDiagonalWithManyProbesApproachesTheExactDiagona
   const Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.num_tets());
   const int m = scene.energy->num_residuals(), n = scene.num_tets();
   Eigen::VectorXd r(m);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(m, n);
+  Eigen::MatrixXd J(m, n);
   std::string error;
   ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), J.data(), &error)) << error;
   const Eigen::VectorXd exact = 2.0 * J.colwise().squaredNorm().transpose();

@@ -1,6 +1,8 @@
 #include "symmat/solver/bounded_lbfgs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -58,6 +60,34 @@ class FailsAfter : public ceres::FirstOrderFunction {
  private:
   Rosenbrock inner_;
   int fail_at_;
+  mutable int count_ = 0;
+};
+
+// Rosenbrock that misbehaves from evaluation number `fail_at` on, in one of three ways: the
+// cost is NaN, one gradient entry is NaN (both returned as a "successful" evaluation), or the
+// cost is +infinity. Records every point it evaluated with a finite cost.
+class TurnsNonFiniteAfter : public ceres::FirstOrderFunction {
+ public:
+  enum class Mode { kNanCost, kNanGradient, kInfiniteCost };
+  TurnsNonFiniteAfter(int fail_at, Mode mode) : fail_at_(fail_at), mode_(mode) {}
+  bool Evaluate(const double* x, double* cost, double* gradient) const override {
+    inner_.Evaluate(x, cost, gradient);
+    if (++count_ >= fail_at_) {
+      if (mode_ == Mode::kNanCost) *cost = std::numeric_limits<double>::quiet_NaN();
+      if (mode_ == Mode::kInfiniteCost) *cost = std::numeric_limits<double>::infinity();
+      if (mode_ == Mode::kNanGradient && gradient) gradient[1] = std::numeric_limits<double>::quiet_NaN();
+      return true;
+    }
+    seen_.push_back({Eigen::Vector2d(x[0], x[1]), *cost});
+    return true;
+  }
+  int NumParameters() const override { return 2; }
+  mutable std::vector<FailsAfter::Point> seen_;
+
+ private:
+  Rosenbrock inner_;
+  int fail_at_;
+  Mode mode_;
   mutable int count_ = 0;
 };
 
@@ -190,6 +220,83 @@ TEST(MinimizeWithBounds, RespectsTheIterationLimit) {
   EXPECT_TRUE(summary.success);
   EXPECT_EQ(summary.iterations, 4);
   EXPECT_NE(summary.message.find("iteration limit"), std::string::npos) << summary.message;
+}
+
+TEST(MinimizeWithBounds, StopsOnANonFiniteValueOrGradientNamingTheIterationAndKeepsTheBestPoint) {
+  using Mode = TurnsNonFiniteAfter::Mode;
+  for (const Mode mode : {Mode::kNanCost, Mode::kNanGradient, Mode::kInfiniteCost}) {
+    const TurnsNonFiniteAfter f(15, mode);
+    Eigen::VectorXd x(2);
+    x << -1.2, 1;
+    const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+    SCOPED_TRACE(static_cast<int>(mode));
+    EXPECT_FALSE(summary.success);
+    EXPECT_EQ(summary.evaluations, 15);
+    EXPECT_GT(summary.iterations, 0);
+    // The message names the iteration reached (the number of completed iterations).
+    EXPECT_NE(summary.message.find("iteration " + std::to_string(summary.iterations)), std::string::npos)
+        << summary.message;
+    // The returned point is finite, was evaluated with a finite cost equal to the reported final
+    // objective, and that objective is the lowest of the history and below the start.
+    ASSERT_TRUE(x.allFinite());
+    EXPECT_TRUE(std::isfinite(summary.final_objective));
+    bool found = false;
+    for (const auto& p : f.seen_) found |= p.x == Eigen::Vector2d(x) && p.cost == summary.final_objective;
+    EXPECT_TRUE(found) << x.transpose();
+    for (double v : summary.objective_history) EXPECT_TRUE(std::isfinite(v));
+    EXPECT_EQ(summary.final_objective, *std::min_element(summary.objective_history.begin(),
+                                                         summary.objective_history.end()));
+    EXPECT_LT(summary.final_objective, summary.initial_objective);
+  }
+}
+
+TEST(MinimizeWithBounds, AFailureDuringIterationKIsReportedAfterKMinusOneCompletedIterations) {
+  // The function starts failing at the first evaluation after the callback has seen iteration
+  // k - 1, i.e. inside iteration k.
+  for (const int k : {1, 2, 5}) {
+    struct FailsInIteration : public ceres::FirstOrderFunction {
+      bool Evaluate(const double* x, double* cost, double* gradient) const override {
+        if (*completed >= k - 1 && seen_start) return false;
+        seen_start = true;
+        return inner.Evaluate(x, cost, gradient);
+      }
+      int NumParameters() const override { return 2; }
+      Rosenbrock inner;
+      int k = 0;
+      int* completed = nullptr;
+      mutable bool seen_start = false;
+    } f;
+    int completed = 0;
+    f.k = k;
+    f.completed = &completed;
+    BoundedLbfgsOptions options = Tight();
+    options.callback = [&](int iteration, double, double, int) {
+      completed = iteration;
+      return true;
+    };
+    Eigen::VectorXd x(2);
+    x << -1.2, 1;
+    const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+    EXPECT_FALSE(summary.success) << k;
+    EXPECT_EQ(summary.iterations, k - 1);
+    EXPECT_NE(summary.message.find("at iteration " + std::to_string(k - 1)), std::string::npos)
+        << k << ": " << summary.message;
+    EXPECT_NE(summary.message.find("best point"), std::string::npos) << summary.message;
+    EXPECT_EQ(static_cast<int>(summary.objective_history.size()), k);
+    EXPECT_TRUE(x.allFinite());
+    EXPECT_EQ(summary.final_objective, *std::min_element(summary.objective_history.begin(),
+                                                         summary.objective_history.end()));
+  }
+}
+
+TEST(MinimizeWithBounds, AStartOutsideTheBoxIsProjectedOntoIt) {
+  const Rosenbrock f;
+  Eigen::VectorXd x(2);
+  x << 5, -7;
+  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+  EXPECT_TRUE(summary.success) << summary.message;
+  EXPECT_LE(x.lpNorm<Eigen::Infinity>(), 2.0);
+  EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-4) << x.transpose();
 }
 
 TEST(ProjectedGradientNorm, ClipsTheStepToTheBoxAndCountsActiveBounds) {

@@ -1,0 +1,212 @@
+// Micro-benchmarks of the optimizer's other hot kernels on gmsh scenes:
+//
+//   BM_EnergyValue             AsymmetryEnergy::Evaluate without gradient: assembly, numeric
+//                              factorization, one block solve with the N training forces, S U.
+//   BM_EnergyValueAndGradient  the same plus the adjoint block solve and the O(N |E| 144) gather;
+//                              gather + adjoint = the difference of the two.
+//   BM_Gather                  the gradient gather alone (a copy of Evaluate's loop).
+//   BM_Locate                  PointLocator::Locate on 10,000 random points of the bounding box
+//                              enlarged by 10% (inside and outside points), time per batch.
+//   BM_TrainingForces          ComputeTrainingForces (40 modes, shift-invert Lanczos).
+//
+// The training set is the real one (OptimizeStiffness' 40 modes + 30 probe loads). Scenes: the
+// committed cuboid_1k, cuboid_5k and cuboid_12k, or SYMMAT_BENCH_SCENES (comma-separated).
+//
+// Run: bm_energy --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <glog/logging.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "benchmarks/bench_scene.h"
+#include "symmat/energy/asymmetry_energy.h"
+#include "symmat/energy/training_forces.h"
+
+namespace symmat {
+namespace {
+
+struct Problem {
+  std::unique_ptr<bench::BenchScene> scene;
+  Eigen::MatrixXd F;
+  Eigen::VectorXd weights;
+  int kernel_dofs = 0;
+  std::unique_ptr<AsymmetryEnergy> energy;
+  Eigen::VectorXd s;
+};
+
+Problem& GetProblem(const std::string& path, bool with_energy) {
+  static std::map<std::string, std::unique_ptr<Problem>> problems;
+  std::unique_ptr<Problem>& problem = problems[path];
+  if (!problem) {
+    problem.reset(new Problem);
+    problem->scene = bench::LoadBenchScene(path);
+  }
+  if (with_energy && !problem->energy) {
+    bench::ComputeTrainingSet(*problem->scene, &problem->F, &problem->weights, &problem->kernel_dofs, nullptr);
+    problem->energy = std::make_unique<AsymmetryEnergy>(problem->scene->mesh, &problem->scene->setup->assembler(),
+                                                        problem->scene->S_free, problem->scene->row_weights,
+                                                        problem->F, problem->weights);
+    std::string error;
+    CHECK(problem->energy->Initialize(&error)) << error;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> uniform(0.5, 1.0);
+    problem->s.resize(problem->scene->mesh.num_tets());
+    for (int e = 0; e < problem->s.size(); ++e) problem->s[e] = uniform(rng);
+  }
+  return *problem;
+}
+
+void SetCounters(benchmark::State& state, const Problem& problem) {
+  state.counters["tets"] = problem.scene->mesh.num_tets();
+  state.counters["free_dofs"] = problem.scene->setup->dofs().num_free();
+  // Every run has every counter (the CSV reporter needs it); the kernels overwrite theirs.
+  state.counters["forces"] = problem.energy ? static_cast<double>(problem.F.cols()) : 0.0;
+  state.counters["points"] = 0;
+  state.counters["inside_fraction"] = 0;
+  state.counters["kernel_dofs"] = 0;
+}
+
+void BM_EnergyValue(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, true);
+  std::string error;
+  double value = 0;
+  for (auto _ : state) {
+    CHECK(problem.energy->Evaluate(problem.s, &value, nullptr, &error)) << error;
+    benchmark::DoNotOptimize(value);
+  }
+  SetCounters(state, problem);
+}
+
+void BM_EnergyValueAndGradient(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, true);
+  std::string error;
+  double value = 0;
+  Eigen::VectorXd gradient;
+  for (auto _ : state) {
+    CHECK(problem.energy->Evaluate(problem.s, &value, &gradient, &error)) << error;
+    benchmark::DoNotOptimize(gradient.data());
+  }
+  SetCounters(state, problem);
+}
+
+// The gradient gather alone, on random U and Lambda of the training set's shape (num_free by N):
+// a copy of the loop in AsymmetryEnergy::Evaluate (transposes, per-element dynamic 12 x N blocks,
+// Lambda_e^T U_e as a dynamic-size product), so that its share of an evaluation is measured, not
+// inferred.
+void BM_Gather(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, true);
+  const StiffnessAssembler& assembler = problem.scene->setup->assembler();
+  const TetMesh& mesh = problem.scene->mesh;
+  const DofMap& dofs = assembler.dofs();
+  std::vector<std::array<int, 12>> element_dofs(mesh.num_tets());
+  for (int e = 0; e < mesh.num_tets(); ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) element_dofs[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
+  const Eigen::MatrixXd U = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
+  Eigen::VectorXd gradient(mesh.num_tets());
+  for (auto _ : state) {
+    const Eigen::MatrixXd Ut = U.transpose(), Lt = L.transpose();
+#pragma omp parallel
+    {
+      Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);
+#pragma omp for schedule(static)
+      for (int e = 0; e < mesh.num_tets(); ++e) {
+        for (int a = 0; a < 12; ++a) {
+          const int d = element_dofs[e][a];
+          if (d >= 0) {
+            Ue.col(a) = Ut.col(d);
+            Le.col(a) = Lt.col(d);
+          } else {
+            Ue.col(a).setZero();
+            Le.col(a).setZero();
+          }
+        }
+        const Eigen::Matrix<double, 12, 12> LU = Le.transpose() * Ue;
+        gradient[e] = assembler.element_stiffness(e).cwiseProduct(LU).sum();
+      }
+    }
+    benchmark::DoNotOptimize(gradient.data());
+  }
+  SetCounters(state, problem);
+}
+
+void BM_Locate(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, false);
+  const TetMesh& mesh = problem.scene->mesh;
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+  const Eigen::Vector3d margin = 0.1 * (hi - lo);
+  constexpr int kPoints = 10000;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points(kPoints);
+  for (Eigen::Vector3d& p : points) {
+    for (int c = 0; c < 3; ++c) p[c] = lo[c] - margin[c] + uniform(rng) * (hi[c] - lo[c] + 2 * margin[c]);
+  }
+  const PointLocator& locator = problem.scene->setup->locator();
+  int inside = 0;
+  for (auto _ : state) {
+    inside = 0;
+    for (const Eigen::Vector3d& p : points) inside += locator.Locate(p).inside;
+    benchmark::DoNotOptimize(inside);
+  }
+  SetCounters(state, problem);
+  state.counters["points"] = kPoints;
+  state.counters["inside_fraction"] = static_cast<double>(inside) / kPoints;
+}
+
+void BM_TrainingForces(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, false);
+  const StaticSetup& setup = *problem.scene->setup;
+  const Eigen::VectorXd dof_volumes = setup.FreeDofVolumes();
+  TrainingForceOptions options;
+  TrainingForces forces;
+  std::string error;
+  for (auto _ : state) {
+    CHECK(ComputeTrainingForces(setup.assembler(), problem.scene->S_free, problem.scene->row_weights, dof_volumes,
+                                options, &forces, &error))
+        << error;
+    benchmark::DoNotOptimize(forces.F.data());
+  }
+  SetCounters(state, problem);
+  state.counters["kernel_dofs"] = forces.num_dofs;
+}
+
+std::string SceneName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.rfind(".json");
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+}  // namespace
+}  // namespace symmat
+
+int main(int argc, char** argv) {
+  google::InitGoogleLogging(argv[0]);
+  using namespace symmat;
+  const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
+  const std::vector<std::string> paths = bench::ScenePaths(
+      "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
+  using Kernel = void (*)(benchmark::State&, const std::string&);
+  const std::pair<const char*, Kernel> kernels[] = {{"BM_EnergyValue", BM_EnergyValue},
+                                                    {"BM_EnergyValueAndGradient", BM_EnergyValueAndGradient},
+                                                    {"BM_Gather", BM_Gather},
+                                                    {"BM_Locate", BM_Locate},
+                                                    {"BM_TrainingForces", BM_TrainingForces}};
+  for (const auto& kernel : kernels) {
+    for (const std::string& path : paths) {
+      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(), kernel.second, path)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,434 @@
+#!/usr/bin/env python3
+"""Turns the raw outputs of scripts/run_benchmarks.sh into benchmarks/results/: CSV tables, the
+log-log growth exponents, the speed-error answer, gnuplot PNGs and summary.md.
+
+Usage: analyze.py --work /tmp/symmat_bench --out benchmarks/results --mode full|quick
+Standard library only (no numpy); plots need gnuplot on PATH.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+
+
+def read_kv(path):
+    out = {}
+    if not os.path.exists(path):
+        return out
+    for line in open(path):
+        if "=" in line and not line.startswith("target"):
+            k, v = line.strip().split("=", 1)
+            try:
+                out[k] = float(v)
+            except ValueError:
+                out[k] = v
+    return out
+
+
+def read_time_v(path):
+    out = {}
+    if not os.path.exists(path):
+        return out
+    for line in open(path):
+        line = line.strip()
+        if line.startswith("Maximum resident set size"):
+            out["peak_rss_mb"] = int(line.split(":")[1]) / 1024.0
+        elif line.startswith("Elapsed (wall clock)"):
+            t = line.split("):", 1)[1].strip() if "):" in line else line.rsplit(" ", 1)[1]
+            parts = [float(p) for p in t.split(":")]
+            sec = 0.0
+            for p in parts:
+                sec = sec * 60 + p
+            out["wall_s"] = sec
+        elif line.startswith("Exit status"):
+            out["exit_status"] = int(line.split(":")[1])
+    return out
+
+
+def fit_loglog(xs, ys):
+    """Least squares of log y = a + b log x; returns (a, b)."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y > 0]
+    if len(pts) < 2:
+        return None
+    n = len(pts)
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    b = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+    return my - b * mx, b
+
+
+def median(v):
+    v = [x for x in v if x is not None]
+    return statistics.median(v) if v else float("nan")
+
+
+def geomean(v):
+    v = [x for x in v if x and x > 0]
+    return math.exp(sum(math.log(x) for x in v) / len(v)) if v else float("nan")
+
+
+def write_csv(path, rows, fields):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (("%.6g" % v) if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def load_metrics(loads, which):
+    """Named and held-out random l2_rel from a report's loads (which: before/after/None)."""
+    named, random_ = {}, []
+    for name, entry in loads.items():
+        m = entry[which] if which else entry
+        if name.startswith("random:"):
+            random_.append(m["l2_rel"])
+        else:
+            named[name] = m["l2_rel"]
+    return named, random_
+
+
+def read_benchmark_csv(path):
+    rows = []
+    if not os.path.exists(path):
+        return rows
+    lines = open(path).read().splitlines()
+    start = next((i for i, l in enumerate(lines) if l.startswith("name,")), None)
+    if start is None:
+        return rows
+    for r in csv.DictReader(lines[start:]):
+        m = re.match(r'(BM_\w+)/([^_]+(?:_[^_]+)*)_(mean|median|stddev|cv)$', r["name"])
+        if not m:
+            continue
+        rows.append({"kernel": m.group(1), "scene": m.group(2), "stat": m.group(3),
+                     "real_time_ms": float(r["real_time"]), "tets": float(r.get("tets") or 0),
+                     "free_dofs": float(r.get("free_dofs") or 0),
+                     "extra": {k: r[k] for k in ("nnz_L", "forces", "rhs", "points", "kernel_dofs", "inside_fraction")
+                               if r.get(k)}})
+    return rows
+
+
+def gnuplot(script):
+    try:
+        subprocess.run(["gnuplot"], input=script.encode(), check=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        print("gnuplot failed: %s" % e, file=sys.stderr)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--mode", default="full")
+    args = ap.parse_args()
+    rep = os.path.join(args.work, "reports")
+    out = args.out
+    md = []
+
+    # ---- Table 1 ----------------------------------------------------------------------------
+    table = []
+    for line in open(os.path.join(rep, "table1_runs.txt")):
+        family, name, max_iters = line.split()
+        opt_path = os.path.join(rep, name + ".opt.json")
+        if not os.path.exists(opt_path):
+            print("no report for %s" % name, file=sys.stderr)
+            continue
+        r = json.load(open(opt_path))
+        t = read_time_v(os.path.join(rep, name + ".time.txt"))
+        s = read_kv(os.path.join(rep, name + ".solve.txt"))
+        named_b, rand_b = load_metrics(r["loads"], "before")
+        named_a, rand_a = load_metrics(r["loads"], "after")
+        it = r["iterations"]
+        row = {"family": family, "scene": name, "nodes": r["scene"]["nodes"], "tets": r["scene"]["tets"],
+               "rows_S": r["scene"]["rows_S_volume"], "kernel_dofs": r["scene"]["free_dofs"],
+               "nnz_L": r["solver"]["factor_nnz"], "forces": r["training"]["num_forces"],
+               "training_s": r["training_seconds"], "optimization_s": r["optimization_seconds"],
+               "iterations": it, "max_iterations": int(max_iters), "evaluations": r["evaluations"],
+               "capped": "yes" if it >= int(max_iters) else "no",
+               "s_per_iteration": r["optimization_seconds"] / max(it, 1),
+               "total_s": r["training_seconds"] + r["optimization_seconds"],
+               "wall_s": t.get("wall_s", float("nan")), "peak_rss_mb": t.get("peak_rss_mb", float("nan")),
+               "factorization_s": s.get("factorization_seconds", float("nan")),
+               "solve1_s": s.get("solve1_seconds", float("nan")),
+               "solve40_s": s.get("solve40_seconds", float("nan")),
+               "median_l2_rel_random_before": median(rand_b), "median_l2_rel_random_after": median(rand_a),
+               "reduction_random": median(rand_b) / median(rand_a) if rand_a else float("nan"),
+               "solver_message": r["solver"]["message"]}
+        for k, v in named_b.items():
+            row["l2_rel_%s_before" % k] = v
+            row["l2_rel_%s_after" % k] = named_a[k]
+        table.append(row)
+    fields = ["family", "scene", "nodes", "tets", "rows_S", "kernel_dofs", "nnz_L", "forces", "training_s",
+              "optimization_s", "iterations", "max_iterations", "capped", "evaluations", "s_per_iteration",
+              "total_s", "wall_s", "peak_rss_mb", "factorization_s", "solve1_s", "solve40_s",
+              "median_l2_rel_random_before", "median_l2_rel_random_after", "reduction_random", "solver_message"]
+    write_csv(os.path.join(out, "table1.csv"), table, fields)
+
+    md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads, L-BFGS-B, "
+              "Gauss-Newton preconditioner)\n")
+    md.append("Only meshes up to 4k tets ran to convergence (cap 500, or 50 in quick mode); bigger ones "
+              "ran with `--max_iterations=20` (10 above 150k tets; column `cap`): their optimization "
+              "time is for those iterations, not to convergence; compare `s/iter` (optimization time / "
+              "iterations, so it includes the one-time Initialize() and preconditioner). `kernel` is "
+              "TrainingForces::num_dofs (with the default density force model, every free dof). "
+              "`total` = training + optimization as reported; `wall` and `RSS` are the whole process "
+              "(mesh reading, setup, evaluations before and after) from `/usr/bin/time -v`.\n")
+    md.append("| scene | vertices | tets | rows S | kernel | nnz(L) | training s | optimization s | iterations (cap) | s/iter | total s | wall s | peak RSS MB |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in table:
+        md.append("| %s | %d | %d | %d | %d | %.2gM | %.2f | %.2f | %d (%d) | %.3f | %.1f | %.1f | %.0f |" % (
+            r["scene"], r["nodes"], r["tets"], r["rows_S"], r["kernel_dofs"], r["nnz_L"] / 1e6, r["training_s"],
+            r["optimization_s"], r["iterations"], r["max_iterations"], r["s_per_iteration"], r["total_s"],
+            r["wall_s"], r["peak_rss_mb"]))
+
+    # ---- Growth exponents -------------------------------------------------------------------
+    exps = []
+    md.append("\n## Growth exponents (least squares of log time on log tets, all sizes of a series)\n")
+    md.append("| family | sizes | training | time per iteration | factorization | wall (mixed caps) | peak RSS |")
+    md.append("|---|---|---|---|---|---|---|")
+    for family in sorted({r["family"] for r in table}):
+        rows = [r for r in table if r["family"] == family]
+        tets = [r["tets"] for r in rows]
+        e = {"family": family, "sizes": len(rows), "tets_min": min(tets), "tets_max": max(tets)}
+        for q in ("training_s", "s_per_iteration", "factorization_s", "wall_s", "peak_rss_mb"):
+            f = fit_loglog(tets, [r[q] for r in rows])
+            e["exponent_" + q] = f[1] if f else float("nan")
+        exps.append(e)
+        md.append("| %s | %d (%d..%d tets) | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+            family, len(rows), min(tets), max(tets), e["exponent_training_s"], e["exponent_s_per_iteration"],
+            e["exponent_factorization_s"], e["exponent_wall_s"], e["exponent_peak_rss_mb"]))
+    write_csv(os.path.join(out, "exponents.csv"), exps,
+              ["family", "sizes", "tets_min", "tets_max", "exponent_training_s", "exponent_s_per_iteration",
+               "exponent_factorization_s", "exponent_wall_s", "exponent_peak_rss_mb"])
+
+    # ---- Targets -------------------------------------------------------------------------------
+    md.append("\n## Targets (measured, not asserted)\n")
+    def nearest(family, tets):
+        rows = [r for r in table if r["family"] == family]
+        return min(rows, key=lambda r: abs(math.log(r["tets"] / tets))) if rows else None
+    r12 = nearest("cuboid", 12000)
+    if r12:
+        md.append("- About 12k tets (%s, %d tets, %d iterations, %s): training %.2f s (target <= 2 s: %s), "
+                  "optimization %.2f s (target <= 10 s: %s)." % (
+                      r12["scene"], r12["tets"], r12["iterations"], r12["solver_message"], r12["training_s"],
+                      "met" if r12["training_s"] <= 2 else "NOT met", r12["optimization_s"],
+                      "met" if r12["optimization_s"] <= 10 else "NOT met"))
+    for fam in ("cuboid", "cross", "fan"):
+        r100 = nearest(fam, 100000)
+        if r100 and r100["tets"] > 50000:
+            conv = [r for r in table if r["family"] == fam and r["capped"] == "no"]
+            iters = max(r["iterations"] for r in conv) if conv else 500
+            est = r100["wall_s"] - r100["optimization_s"] + r100["s_per_iteration"] * iters
+            md.append("- About 100k tets (%s, %d tets): %d capped iterations took wall %.1f s, peak RSS %.0f MB "
+                      "(target 4 GB: %s). End to end with %d iterations (the most any converged run of this "
+                      "series needed) extrapolates to %.0f s (target <= 180 s: %s)." % (
+                          r100["scene"], r100["tets"], r100["iterations"], r100["wall_s"], r100["peak_rss_mb"],
+                          "met" if r100["peak_rss_mb"] <= 4096 else "NOT met", iters, est,
+                          "met" if est <= 180 else "NOT met"))
+
+    # ---- Iteration ratio ------------------------------------------------------------------------
+    ratio_rows = []
+    rr = os.path.join(rep, "ratio_runs.txt")
+    for name in (open(rr).read().split() if os.path.exists(rr) else []):
+        k = read_kv(os.path.join(rep, name + ".ratio.txt"))
+        if k:
+            k["scene"] = name
+            ratio_rows.append(k)
+    rfields = ["scene", "tets", "free_dofs", "forces", "nnz_L", "factorization_seconds", "floor_seconds",
+               "evaluate_value_seconds", "evaluate_gradient_seconds", "preconditioner_seconds", "lbfgs_iterations",
+               "lbfgs_evaluations", "iteration_seconds", "ratio_evaluate_to_floor", "ratio_iteration_to_floor",
+               "peak_rss_mb"]
+    write_csv(os.path.join(out, "iteration_ratio.csv"), ratio_rows, rfields)
+    md.append("\n## One iteration against factorization + one 40-RHS solve (bm_iteration_ratio, one process)\n")
+    md.append("| scene | tets | N forces | factorization s | floor (fact + 40-RHS solve) s | evaluate value s | evaluate + gradient s | L-BFGS iteration s (evals/iters) | evaluate / floor | iteration / floor |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    for k in ratio_rows:
+        md.append("| %s | %d | %d | %.4f | %.4f | %.4f | %.4f | %.4f (%d/%d) | %.2f | %.2f |" % (
+            k["scene"], k["tets"], k["forces"], k["factorization_seconds"], k["floor_seconds"],
+            k["evaluate_value_seconds"], k["evaluate_gradient_seconds"], k["iteration_seconds"],
+            k["lbfgs_evaluations"], k["lbfgs_iterations"], k["ratio_evaluate_to_floor"], k["ratio_iteration_to_floor"]))
+
+    # ---- Micro-benchmarks -------------------------------------------------------------------------
+    micro = read_benchmark_csv(os.path.join(out, "bm_fem.csv")) + read_benchmark_csv(os.path.join(out, "bm_energy.csv"))
+    med = [m for m in micro if m["stat"] == "median"]
+    scenes = []
+    for m in med:
+        if m["scene"] not in scenes:
+            scenes.append(m["scene"])
+    kernels = []
+    for m in med:
+        if m["kernel"] not in kernels:
+            kernels.append(m["kernel"])
+    by = {(m["kernel"], m["scene"]): m for m in med}
+    krows = []
+    for sc in scenes:
+        row = {"scene": sc}
+        for kn in kernels:
+            if (kn, sc) in by:
+                row["tets"] = int(by[(kn, sc)]["tets"])
+                row[kn + "_ms"] = by[(kn, sc)]["real_time_ms"]
+        v, g, s70 = row.get("BM_EnergyValue_ms"), row.get("BM_EnergyValueAndGradient_ms"), row.get("BM_BlockSolve70_ms")
+        if v and g and s70:
+            row["gather_estimate_ms"] = g - v - s70
+        if g and row.get("BM_Gather_ms"):
+            row["gather_share_of_gradient_eval"] = row["BM_Gather_ms"] / g
+        krows.append(row)
+    kfields = ["scene", "tets"] + [k + "_ms" for k in kernels] + ["gather_estimate_ms", "gather_share_of_gradient_eval"]
+    write_csv(os.path.join(out, "kernels.csv"), krows, kfields)
+    md.append("\n## Kernels (Google Benchmark medians, ms; Locate is per batch of 10,000 random points)\n")
+    md.append("gather_estimate = EnergyValueAndGradient - EnergyValue - BlockSolve70 (the adjoint solve): "
+              "the O(N |E| 144) gather plus S^T W S U; BM_Gather times the gather loop alone, and "
+              "gather_share_of_gradient_eval = BM_Gather / EnergyValueAndGradient.\n")
+    md.append("| " + " | ".join(kfields) + " |")
+    md.append("|" + "---|" * len(kfields))
+    for r in krows:
+        md.append("| " + " | ".join(("%.3g" % r[f]) if isinstance(r.get(f), float) else str(r.get(f, "")) for f in kfields) + " |")
+
+    # ---- Speed-error study ------------------------------------------------------------------------
+    se = []
+    cub = [r for r in table if r["family"] == "cuboid"]
+    for r in cub:
+        named = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
+        se.append({"kind": "refined (s = 1)", "scene": r["scene"], "tets": r["tets"],
+                   "static_solve_s": r["factorization_s"] + r["solve1_s"],
+                   "dynamic_1s_estimate_s": 100 * (r["factorization_s"] + r["solve1_s"]),
+                   "median_l2_rel_random": r["median_l2_rel_random_before"],
+                   "geomean_l2_rel_named": geomean(list(named.values()))})
+        if r["max_iterations"] > 20:  # the coarse meshes, optimized to convergence (or to the cap of 500 / 50)
+            named_a = {k[7:-6]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_after")}
+            se.append({"kind": "optimized", "scene": r["scene"], "tets": r["tets"],
+                       "static_solve_s": r["factorization_s"] + r["solve1_s"],
+                       "dynamic_1s_estimate_s": 100 * (r["factorization_s"] + r["solve1_s"]),
+                       "median_l2_rel_random": r["median_l2_rel_random_after"],
+                       "geomean_l2_rel_named": geomean(list(named_a.values()))})
+    mr = os.path.join(rep, "mirror_runs.txt")
+    for name in (open(mr).read().split() if os.path.exists(mr) else []):
+        ev = json.load(open(os.path.join(rep, name + ".eval.json")))
+        s = read_kv(os.path.join(rep, name + ".solve.txt"))
+        named, rand = load_metrics(ev["loads"], None)
+        se.append({"kind": "mirrored (exactly symmetric)", "scene": name, "tets": ev["scene"]["tets"],
+                   "static_solve_s": s["factorization_seconds"] + s["solve1_seconds"],
+                   "dynamic_1s_estimate_s": 100 * (s["factorization_seconds"] + s["solve1_seconds"]),
+                   "median_l2_rel_random": median(rand), "geomean_l2_rel_named": geomean(list(named.values()))})
+    write_csv(os.path.join(out, "speed_error.csv"), se,
+              ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_estimate_s", "median_l2_rel_random",
+               "geomean_l2_rel_named"])
+    md.append("\n## Speed against error (cuboid; asymmetry l2_rel on the boundary samples of Omega_1)\n")
+    md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
+              "median of 3). A 1-second implicit-Euler run is estimated as 100 x that (100 steps at h = 0.01; "
+              "a linear run with fixed h could reuse one factorization). Loads: down_ends, outward "
+              "(geometric mean of the two) and random:1001..1020 (median).\n")
+    md.append("| kind | scene | tets | static solve s | 1 s dynamics est. s | median l2_rel random | geomean l2_rel named |")
+    md.append("|---|---|---|---|---|---|---|")
+    for r in se:
+        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e |" % (r["kind"], r["scene"], r["tets"], r["static_solve_s"],
+                                                                r["dynamic_1s_estimate_s"], r["median_l2_rel_random"],
+                                                                r["geomean_l2_rel_named"]))
+    refined = [r for r in se if r["kind"].startswith("refined")]
+    md.append("")
+    answers = []
+    fit_t = fit_loglog([r["tets"] for r in refined], [r["static_solve_s"] for r in refined])
+    for metric, label in (("median_l2_rel_random", "held-out random loads"), ("geomean_l2_rel_named", "named loads")):
+        fit_e = fit_loglog([r["tets"] for r in refined], [r[metric] for r in refined])
+        if not fit_e or not fit_t:
+            continue
+        md.append("- Refinement, %s: l2_rel ~ tets^%.3f (solve time ~ tets^%.2f), fitted on %d..%d tets." % (
+            label, fit_e[1], fit_t[1], min(r["tets"] for r in refined), max(r["tets"] for r in refined)))
+        for o in [r for r in se if r["kind"] == "optimized"]:
+            target = o[metric]
+            if fit_e[1] >= 0:
+                md.append("  - refinement does not reduce this asymmetry at all in the measured range")
+                continue
+            need = math.exp((math.log(target) - fit_e[0]) / fit_e[1])
+            solve_need = math.exp(fit_t[0] + fit_t[1] * math.log(need))
+            maxt = max(r["tets"] for r in refined)
+            answers.append({"metric": metric, "optimized_scene": o["scene"], "optimized_tets": o["tets"],
+                            "optimized_l2_rel": target, "refined_tets_needed": need,
+                            "element_ratio": need / o["tets"], "solve_s_optimized": o["static_solve_s"],
+                            "solve_s_needed": solve_need, "solve_time_ratio": solve_need / o["static_solve_s"],
+                            "extrapolated": "yes" if need > maxt else "no"})
+            md.append("  - to match the optimized %s (%d tets, l2_rel %.3e), plain refinement needs about %.3g tets = "
+                      "**%.3gx the elements** and **%.3gx the static solve time** (%.3g s vs %.3g s)%s." % (
+                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / o["static_solve_s"],
+                          solve_need, o["static_solve_s"],
+                          ", extrapolated beyond the largest mesh measured (%d tets)" % maxt if need > maxt else ""))
+    write_csv(os.path.join(out, "speed_error_answer.csv"), answers,
+              ["metric", "optimized_scene", "optimized_tets", "optimized_l2_rel", "refined_tets_needed",
+               "element_ratio", "solve_s_optimized", "solve_s_needed", "solve_time_ratio", "extrapolated"])
+
+    # ---- Plots ----------------------------------------------------------------------------------
+    dat = os.path.join(args.work, "plot")
+    os.makedirs(dat, exist_ok=True)
+    fams = sorted({r["family"] for r in table})
+    for fam in fams:
+        with open(os.path.join(dat, "table1_%s.dat" % fam), "w") as f:
+            for r in sorted((r for r in table if r["family"] == fam), key=lambda r: r["tets"]):
+                f.write("%d %g %g %g %g %g\n" % (r["tets"], r["training_s"], r["s_per_iteration"], r["factorization_s"],
+                                                 r["wall_s"], r["peak_rss_mb"]))
+    plots = ",\\\n  ".join(
+        "'%s/table1_%s.dat' u 1:%d w lp t '%s %s'" % (dat, fam, col, fam, lab)
+        for fam in fams for col, lab in ((2, "training"), (3, "per iteration")))
+    gnuplot("""set terminal pngcairo size 900,600
+set output '%s/table1_scaling.png'
+set logscale xy
+set grid
+set key left top
+set xlabel 'tets'
+set ylabel 'seconds'
+set title 'symmat_optimize scaling (2 cores): training and time per L-BFGS-B iteration'
+plot %s
+""" % (out, plots))
+    plots = ",\\\n  ".join("'%s/table1_%s.dat' u 1:6 w lp t '%s'" % (dat, fam, fam) for fam in fams)
+    gnuplot("""set terminal pngcairo size 900,600
+set output '%s/table1_memory.png'
+set logscale xy
+set grid
+set key left top
+set xlabel 'tets'
+set ylabel 'peak RSS (MB)'
+set title 'symmat_optimize peak resident memory (/usr/bin/time -v)'
+plot %s
+""" % (out, plots))
+    kinds = [("refined (s = 1)", "refined"), ("optimized", "optimized"), ("mirrored (exactly symmetric)", "mirrored")]
+    for kind, short in kinds:
+        with open(os.path.join(dat, "se_%s.dat" % short), "w") as f:
+            for r in sorted((r for r in se if r["kind"] == kind), key=lambda r: r["tets"]):
+                # A mirrored mesh's asymmetry is round-off; floor it so that it shows on a log axis.
+                f.write("%d %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1e-16),
+                                           max(r["geomean_l2_rel_named"], 1e-16)))
+    gnuplot("""set terminal pngcairo size 1000,650
+set output '%s/speed_error.png'
+set logscale xy
+set grid
+set key right top
+set format y '%%.0e'
+set xlabel 'static solve time: factorization + 1 solve (s); 1 s of dynamics ~ 100x'
+set ylabel 'asymmetry l2_rel'
+set title 'cuboid: asymmetry against simulation cost (mirrored mesh: round-off, floored at 1e-16)'
+plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
+     '%s/se_refined.dat' u 2:4 w lp pt 5 t 'refined, named loads (geomean)', \\
+     '%s/se_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
+     '%s/se_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
+     '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh, random'
+""" % (out, dat, dat, dat, dat, dat))
+
+    header = ["# Benchmark summary (%s mode)\n" % args.mode,
+              "Machine: %s, %s, %d cores; written by benchmarks/scripts/analyze.py from the run of "
+              "scripts/run_benchmarks.sh%s. Times are medians or single runs on a machine shared with other "
+              "work: read ratios measured side by side, not absolute values.\n" % (
+                  platform.node(), platform.processor() or platform.machine(), os.cpu_count(),
+                  " --quick" if args.mode == "quick" else "")]
+    open(os.path.join(out, "summary.md"), "w").write("\n".join(header + md) + "\n")
+    print("\n".join(header + md))
+
+
+if __name__ == "__main__":
+    main()

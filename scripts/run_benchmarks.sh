@@ -1,0 +1,161 @@
+#!/usr/bin/env bash
+# Reruns every benchmark of issue 6 and rewrites benchmarks/results/ (CSV, PNG, summary.md).
+#
+# Usage:
+#   scripts/run_benchmarks.sh            # full: gmsh series ~1k..200k tets of cuboid, cross, fan
+#   scripts/run_benchmarks.sh --quick    # a few minutes: committed scenes only, fewer iterations
+# Options:
+#   --no-build     use the binaries already in the build folder
+#   --work DIR     generated meshes, reports, logs (default /tmp/symmat_bench; never committed)
+#   --out DIR      results folder (default benchmarks/results)
+# Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh).
+#
+# Steps: 1 build (Release, tests off) -> 2 meshes (series, mirrored symmetric references) ->
+# 3 micro-benchmarks (bm_fem, bm_energy) -> 4 Table 1 (symmat_optimize under /usr/bin/time -v;
+# meshes above 4k tets are capped at
+# --max_iterations=20, above 150k at 10) -> 5 static solve cost (bm_iteration_ratio
+# --solve_only) and asymmetry of the mirrored meshes (symmat_eval) -> 6 iteration / floor ratio
+# (bm_iteration_ratio) -> 7 benchmarks/scripts/analyze.py: CSVs, fits, gnuplot PNGs, summary.md.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD=${SYMMAT_BENCH_BUILD:-$ROOT/build-bench}
+WORK=/tmp/symmat_bench
+OUT=$ROOT/benchmarks/results
+QUICK=0
+BUILD_FIRST=1
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --quick) QUICK=1 ;;
+    --no-build) BUILD_FIRST=0 ;;
+    --work) WORK=$2; shift ;;
+    --out) OUT=$2; shift ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    *) echo "unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+PY=/usr/bin/python3
+GMSH=${GMSH:-gmsh}
+mkdir -p "$WORK/series" "$WORK/scenes" "$WORK/reports" "$OUT"
+log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
+
+# 1. Build.
+if [[ $BUILD_FIRST == 1 ]]; then
+  log "building in $BUILD"
+  cmake -S "$ROOT" -B "$BUILD" -DSYMMAT_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=Release >"$WORK/cmake.log"
+  cmake --build "$BUILD" -j2 >"$WORK/build.log"
+fi
+bin() { find "$BUILD" -type f -name "$1" -perm -u+x | head -1; }
+OPT=$(bin symmat_optimize); EVAL=$(bin symmat_eval)
+BM_FEM=$(bin bm_fem); BM_ENERGY=$(bin bm_energy); BM_RATIO=$(bin bm_iteration_ratio)
+for b in "$OPT" "$EVAL" "$BM_FEM" "$BM_ENERGY" "$BM_RATIO"; do [[ -x $b ]] || { echo "missing binary in $BUILD" >&2; exit 1; }; done
+
+# A scene file for a generated mesh: the committed scene's settings with another mesh.
+make_scene() {  # TEMPLATE.json MESH NAME -> prints the new scene path
+  local out="$WORK/scenes/$3.json"
+  "$PY" - "$1" "$2" "$3" "$out" <<'PYEOF'
+import json, os, sys
+scene = json.load(open(sys.argv[1]))
+scene["name"] = sys.argv[3]
+scene["mesh"] = os.path.abspath(sys.argv[2])
+json.dump(scene, open(sys.argv[4], "w"), indent=2)
+PYEOF
+  echo "$out"
+}
+num_tets() { "$PY" -c "import json,sys; print(json.load(open(sys.argv[1]))['scene']['tets'])" "$1"; }
+
+# 2. Meshes.
+SCENES_TXT="$WORK/scenes.txt"  # lines: family scene.json
+: >"$SCENES_TXT"
+if [[ $QUICK == 1 ]]; then
+  for s in cuboid_1k cuboid_5k cuboid_12k cross_2k cross_6k fan_2k fan_6k; do
+    echo "${s%%_*} $ROOT/scenes/$s.json" >>"$SCENES_TXT"
+  done
+  MIRROR_H="0.196"
+else
+  for family in cuboid cross fan; do
+    if ! ls "$WORK/series/${family}"_h*.msh >/dev/null 2>&1 || [[ $(ls "$WORK/series/${family}"_h*.msh | wc -l) -lt 6 ]]; then
+      log "meshing the $family series"
+      GMSH=$GMSH "$ROOT/scripts/generate_scenes.sh" --series "$family" "$WORK/series" >>"$WORK/series.log"
+    fi
+    template="$ROOT/scenes/${family}_2k.json"; [[ $family == cuboid ]] && template="$ROOT/scenes/cuboid_1k.json"
+    for msh in $(ls "$WORK/series/${family}"_h*.msh | sort -t h -k2 -g -r); do
+      name=$(basename "$msh" .msh)
+      echo "$family $(make_scene "$template" "$msh" "$name")" >>"$SCENES_TXT"
+    done
+  done
+  MIRROR_H="0.196 0.119"
+fi
+# Exactly symmetric references: half cuboid meshed by gmsh, reflected about x = 0.
+MIRRORS=()
+for h in $MIRROR_H; do
+  half="$WORK/series/cuboid_half_h$h.msh"; whole="$WORK/series/cuboid_mirror_h$h.mesh"
+  if [[ ! -f $whole ]]; then
+    "$GMSH" -3 -nt 1 -setnumber h "$h" "$ROOT/benchmarks/scenes/cuboid_half.geo" -o "$half" >"$WORK/gmsh_half.log" 2>&1
+    "$PY" "$ROOT/benchmarks/scripts/mirror_mesh.py" "$half" "$whole" >&2
+  fi
+  MIRRORS+=("$(make_scene "$ROOT/scenes/cuboid_1k.json" "$whole" "cuboid_mirror_h$h")")
+done
+
+# 3. Micro-benchmarks (Google Benchmark, CSV).
+if [[ $QUICK == 1 ]]; then
+  MICRO_SCENES="$ROOT/scenes/cuboid_1k.json,$ROOT/scenes/cuboid_5k.json,$ROOT/scenes/cuboid_12k.json"
+  GB_FLAGS=(--benchmark_repetitions=3 --benchmark_min_time=0.05 --benchmark_report_aggregates_only=true --benchmark_format=csv)
+else
+  MICRO_SCENES=$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | head -3 | paste -sd,)
+  GB_FLAGS=(--benchmark_repetitions=5 --benchmark_min_time=0.1 --benchmark_report_aggregates_only=true --benchmark_format=csv)
+fi
+log "bm_fem on $MICRO_SCENES"
+SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_FEM" "${GB_FLAGS[@]}" >"$OUT/bm_fem.csv" 2>"$WORK/bm_fem.log"
+log "bm_energy"
+SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_ENERGY" "${GB_FLAGS[@]}" >"$OUT/bm_energy.csv" 2>"$WORK/bm_energy.log"
+
+# 4. Table 1: symmat_optimize on every scene, under /usr/bin/time -v.
+# Only the coarse meshes run to convergence (at most 500 iterations, the paper's limit); bigger
+# ones are capped (time per iteration is what they measure): 20 iterations, 10 above HUGE.
+BIG=4000; HUGE=150000
+if [[ $QUICK == 1 ]]; then ITER_SMALL=50; else ITER_SMALL=500; fi
+ITER_BIG=20; ITER_HUGE=10
+while read -r family scene; do
+  name=$(basename "$scene" .json)
+  # The size decides the iteration cap: read it from a cheap solve-only run first.
+  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>"$WORK/reports/$name.solve.log"
+  tets=$(awk -F= '$1 == "tets" {print $2}' "$WORK/reports/$name.solve.txt")
+  iters=$ITER_SMALL; [[ $tets -gt $BIG ]] && iters=$ITER_BIG; [[ $tets -gt $HUGE ]] && iters=$ITER_HUGE
+  log "symmat_optimize $name ($tets tets, --max_iterations=$iters)"
+  /usr/bin/time -v -o "$WORK/reports/$name.time.txt" "$OPT" --scene="$scene" --progress=false \
+    --max_iterations="$iters" --num_held_out=20 --report="$WORK/reports/$name.opt.json" \
+    >"$WORK/reports/$name.opt.log" 2>&1 || log "symmat_optimize failed on $name (see $WORK/reports/$name.opt.log)"
+  echo "$family $name $iters" >>"$WORK/reports/table1_runs.txt.new"
+done <"$SCENES_TXT"
+mv "$WORK/reports/table1_runs.txt.new" "$WORK/reports/table1_runs.txt"
+
+# 5. The exactly symmetric references, measured with the same loads.
+LOADS="down_ends,outward$(for k in $(seq 1001 1020); do printf ',random:%d' "$k"; done)"
+: >"$WORK/reports/mirror_runs.txt"
+for scene in "${MIRRORS[@]}"; do
+  name=$(basename "$scene" .json)
+  log "symmat_eval $name"
+  "$EVAL" --scene="$scene" --load="$LOADS" --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
+  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>/dev/null
+  echo "$name" >>"$WORK/reports/mirror_runs.txt"
+done
+
+# 6. One optimizer iteration against one factorization + one 40-RHS solve, side by side.
+: >"$WORK/reports/ratio_runs.txt"
+RATIO_SCENES=("$ROOT/scenes/cuboid_12k.json")
+[[ $QUICK == 0 ]] && RATIO_SCENES+=("$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | sed -n 5p)")
+for scene in "${RATIO_SCENES[@]}"; do
+  name=$(basename "$scene" .json)
+  if [[ $QUICK == 1 ]]; then flags=(--repetitions=3 --lbfgs_iterations=5); else flags=(--repetitions=5 --lbfgs_iterations=10); fi
+  [[ $name == cuboid_h* ]] && flags=(--repetitions=3 --lbfgs_iterations=3)
+  log "bm_iteration_ratio $name ${flags[*]}"
+  "$BM_RATIO" --scene="$scene" "${flags[@]}" >"$WORK/reports/$name.ratio.txt" 2>"$WORK/reports/$name.ratio.log"
+  echo "$name" >>"$WORK/reports/ratio_runs.txt"
+done
+
+# 7. CSVs, fits, plots, summary.
+log "analyzing"
+"$PY" "$ROOT/benchmarks/scripts/analyze.py" --work "$WORK" --out "$OUT" --mode "$([[ $QUICK == 1 ]] && echo quick || echo full)"
+log "done: $OUT"

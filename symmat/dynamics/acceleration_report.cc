@@ -1,0 +1,28 @@
+#include "symmat/dynamics/acceleration_report.h"
+
+#include <algorithm>
+
+#include "symmat/dynamics/eigenfrequencies.h"
+#include "symmat/dynamics/mass_parameterization.h"
+#include "symmat/dynamics/rest_acceleration.h"
+
+namespace symmat {
+
+bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::VectorXd& r,
+                     double time_step, const Eigen::MatrixXd& loads, int num_frequencies,
+                     MassStateReport* report, std::string* error) {
+  RestAccelerationSystem system(setup, s, time_step);
+  Eigen::MatrixXd a;
+  if (!system.Initialize(error) || !system.Accelerations(r, loads, &a, error)) return false;
+  report->loads.clear();
+  report->max_acceleration = 0;
+  for (int j = 0; j < a.cols(); ++j) {
+    report->loads.push_back(MeasureAsymmetry(setup.boundary_operator(), a.col(j)));
+    report->max_acceleration = std::max(report->max_acceleration, report->loads.back().max_displacement);
+  }
+  report->free_mass = MassParameterization(system.lumped_mass(), setup.node_is_fixed()).FreeMass(r);
+  return LowestEigenfrequencies(setup.assembler(), s, system.FreeDofMass(r), num_frequencies, &report->omega,
+                                error);
+}
+
+}  // namespace symmat

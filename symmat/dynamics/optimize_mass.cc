@@ -1,0 +1,97 @@
+#include "symmat/dynamics/optimize_mass.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "symmat/dynamics/mass_parameterization.h"
+#include "symmat/dynamics/rest_acceleration.h"
+#include "symmat/fem/dof_map.h"
+#include "symmat/symmetry/symmetric_loads.h"
+
+namespace symmat {
+namespace {
+
+// The columns of S (rows by 3 #V) at the free dofs.
+Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
+  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
+  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
+  return S * selector;
+}
+
+bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
+  std::ostringstream msg;
+  if (!(o.time_step > 0)) msg << "the time step must be positive (got " << o.time_step << ")";
+  else if (!(o.r_min > 0) || !(o.r_min <= 1) || !(o.r_max >= 1))
+    msg << "mass bounds need 0 < r_min <= 1 <= r_max (got " << o.r_min << ", " << o.r_max << ")";
+  else if (o.weight_fidelity < 0 || o.weight_reg < 0) msg << "weights must be non-negative";
+  else if (o.num_random_loads < 0 || o.num_bump_loads < 0 || o.num_random_loads + o.num_bump_loads < 1)
+    msg << "need at least one training load";
+  else if (o.first_seed < 0 || o.first_seed + o.num_random_loads > 1001)
+    msg << "training seeds random:" << o.first_seed << "..." << o.first_seed + o.num_random_loads - 1
+        << " reach the held-out loads random:1001-1020";
+  else if (o.max_iterations < 0) msg << "the iteration limit must be non-negative";
+  *error = msg.str();
+  return error->empty();
+}
+
+}  // namespace
+
+bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const MassOptimizationOptions& options,
+                  MassOptimizationResult* result, std::string* error) {
+  if (!CheckOptions(options, error)) {
+    *error = "mass optimization: " + *error;
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const TetMesh& mesh = setup.mesh();
+  result->training_loads.clear();
+  for (int k = 0; k < options.num_random_loads; ++k)
+    result->training_loads.push_back("random:" + std::to_string(options.first_seed + k));
+  for (int k = 0; k < options.num_bump_loads; ++k)
+    result->training_loads.push_back("bump:" + std::to_string(options.first_seed + k));
+  Eigen::MatrixXd loads(3 * mesh.num_nodes(), result->training_loads.size());
+  for (size_t j = 0; j < result->training_loads.size(); ++j) {
+    SymmetricLoad load;
+    if (!MakeSymmetricLoad(result->training_loads[j], mesh, setup.group(), &load, error)) return false;
+    loads.col(j) = DiscretizeLoad(mesh, load.density, setup.nodal_volumes());
+  }
+
+  RestAccelerationSystem system(setup, s, options.time_step);
+  if (!system.Initialize(error)) return false;
+  const MassParameterization parameterization(system.lumped_mass(), setup.node_is_fixed());
+  const AsymmetryOperator& op = setup.volume_operator();
+  MassObjective objective(&system, &parameterization, FreeColumns(op.S, setup.dofs()), op.row_weights,
+                          RestrictRows(setup.dofs(), loads), setup.FreeDofVolumes(), options.weight_fidelity,
+                          options.weight_reg);
+  if (!objective.Initialize(error)) return false;
+
+  Eigen::VectorXd q = Eigen::VectorXd::Ones(parameterization.num_parameters());
+  double value = 0;
+  if (!objective.EvaluateObjective(q, &value, nullptr, &result->initial_terms, error)) return false;
+  BoundedLbfgsOptions lbfgs;
+  lbfgs.max_iterations = options.max_iterations;
+  lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
+  if (options.progress) {
+    lbfgs.callback = [&objective](int iteration, double f, double pg, int active) {
+      const MassObjectiveTerms& t = objective.last_terms();
+      std::fprintf(stderr, "mass %4d  J %.6e  F/F1 %.4e  G %.3e  R %.3e  |pg| %.2e  active %d\n", iteration,
+                   f, t.asymmetry, t.fidelity, t.regularizer, pg, active);
+      return true;
+    };
+  }
+  result->summary = MinimizeWithBounds(objective, Eigen::VectorXd::Constant(q.size(), options.r_min),
+                                       Eigen::VectorXd::Constant(q.size(), options.r_max), lbfgs, &q);
+  if (!result->summary.success && !objective.last_error().empty()) {
+    result->summary.message += ": " + objective.last_error();
+  }
+  if (!objective.EvaluateObjective(q, &value, nullptr, &result->final_terms, error)) return false;
+  result->r = parameterization.MassScale(q);
+  result->time_step = options.time_step;
+  result->free_mass_before = parameterization.reference_free_mass();
+  result->free_mass_after = parameterization.FreeMass(result->r);
+  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+}  // namespace symmat

@@ -1,0 +1,60 @@
+// The mass step of the method (METHOD.md section 7): per-node mass scales r that make symmetric
+// loads give symmetric rest-state accelerations, with the stiffness scales s of the static step
+// fixed.
+//
+//   1. training loads: smooth symmetric body-force densities, discretized consistently
+//      (random:K quadratic polynomials and bump:K Gaussian bumps, K = 1, 2, ...; the held-out
+//      loads of symmat_optimize are random:1001-1020, and training seeds may not reach them);
+//   2. minimize the MassObjective (asymmetry + fidelity + regularizer) with bounded L-BFGS-B over
+//      q in [r_min, r_max], from q = 1, with the free-node mass kept exactly by normalization.
+//
+// The result holds only at the time step it was trained for (a prototype measured it 1.5-3x
+// worse at h = 0.003 than at h = 0.01), so the result stores h (MassOptimizationResult::time_step,
+// written beside r by WriteMassScale()) and simulators warn when theirs differs.
+#ifndef SYMMAT_DYNAMICS_OPTIMIZE_MASS_H_
+#define SYMMAT_DYNAMICS_OPTIMIZE_MASS_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "symmat/dynamics/mass_objective.h"
+#include "symmat/scene/static_setup.h"
+#include "symmat/solver/bounded_lbfgs.h"
+
+namespace symmat {
+
+struct MassOptimizationOptions {
+  double time_step = 0.01;  // h of (M(r) + h^2 K(s)) a = f, seconds
+  double r_min = 0.2;
+  double r_max = 5.0;
+  double weight_fidelity = 1.0;  // w_f
+  double weight_reg = 0.01;      // w_r
+  int num_random_loads = 40;     // random:first_seed ... (must stay below the held-out 1001)
+  int num_bump_loads = 20;       // bump:first_seed ...
+  int first_seed = 1;
+  int max_iterations = 200;
+  double tolerance = 1e-7;
+  bool progress = true;  // one line per iteration on stderr
+};
+
+struct MassOptimizationResult {
+  Eigen::VectorXd r;  // #V mass scales, 1 on fixed nodes
+  double time_step = 0;
+  SolverSummary summary;
+  MassObjectiveTerms initial_terms, final_terms;
+  double free_mass_before = 0, free_mass_after = 0;  // sum of r_n m_n over free nodes
+  std::vector<std::string> training_loads;
+  double seconds = 0;
+};
+
+// Returns false (with *error) only when nothing usable was produced (bad options, a training
+// load that is not symmetric, A(1) not factorizable). A failure during the iterations keeps the
+// best r found and returns true with summary.success = false.
+bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const MassOptimizationOptions& options,
+                  MassOptimizationResult* result, std::string* error);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_DYNAMICS_OPTIMIZE_MASS_H_

@@ -1,0 +1,372 @@
+// Bad input to the command-line programs (issue 7, part 2): symmat_eval and symmat_optimize are
+// run as a user runs them, on broken mesh files, bad flags and unwritable outputs. Every case
+// must end with a non-zero exit (not a signal), a message naming the file and line, the element
+// or the flag at fault, and no output file (complete or partial, or a temporary) left behind.
+//
+// The binaries' paths come from CMake ($<TARGET_FILE:...>); every case runs in a fresh folder.
+#include <dirent.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+const std::string kEval = SYMMAT_EVAL_BIN;
+const std::string kOptimize = SYMMAT_OPTIMIZE_BIN;
+const std::string kScenes = SYMMAT_SCENES_DIR;
+
+// Flags that make symmat_optimize quick on the 1k cuboid.
+const std::string kQuick =
+    " --num_forces=4 --num_probe_loads=0 --num_held_out=0 --max_iterations=2 --progress=false";
+
+struct RunResult {
+  int exit_code = -1;    // the program's exit status, -1 if it did not exit normally
+  bool signaled = false;  // killed by a signal (a crash, an abort)
+  std::string output;     // stdout and stderr
+};
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+RunResult Run(const std::string& binary, const std::string& args) {
+  RunResult result;
+  const std::string command = Quote(binary) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "popen failed: " << command;
+    return result;
+  }
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  // popen runs the command through /bin/sh, which reports a signal as 128 + n.
+  result.signaled = WIFSIGNALED(status) || result.exit_code > 128;
+  return result;
+}
+
+std::set<std::string> ListDirectory(const std::string& dir) {
+  std::set<std::string> names;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name != "." && name != "..") names.insert(name);
+    }
+    closedir(d);
+  }
+  return names;
+}
+
+void WriteFile(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  out << contents;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A Medit mesh of the box [-1,1] x [-0.25,0.25]^2, nx x 1 x 1 cubes of 6 tets each (Kuhn split
+// along the main diagonal): its boundary is symmetric about x = 0, so it is a valid scene with
+// the mirror x = 0 and the slab |x| <= 0.3 (nx even puts a layer of nodes on the plane).
+std::string BoxMedit(int nx = 4) {
+  std::ostringstream s;
+  s.precision(17);
+  const int px = nx + 1;
+  auto id = [px](int i, int j, int k) { return 1 + i + px * (j + 2 * k); };
+  s << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << 4 * px << "\n";
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < px; ++i) s << -1.0 + 2.0 * i / nx << " " << -0.25 + 0.5 * j << " " << -0.25 + 0.5 * k << " 0\n";
+  static const int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  s << "Tetrahedra\n" << 6 * nx << "\n";
+  for (int i = 0; i < nx; ++i)
+    for (const auto& perm : kPermutations) {
+      int c[3] = {0, 0, 0};
+      s << id(i, 0, 0);
+      for (int a = 0; a < 3; ++a) {
+        c[perm[a]] = 1;
+        s << " " << id(i + c[0], c[1], c[2]);
+      }
+      s << " 0\n";
+    }
+  s << "End\n";
+  return s.str();
+}
+
+// Replaces the first occurrence of `from` (which must occur) in `text`.
+std::string ReplaceOnce(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char pattern[] = "/tmp/symmat_cli_test_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    if (!dir_.empty() && std::system(("rm -rf " + Quote(dir_)).c_str()) != 0) ADD_FAILURE() << "rm " << dir_;
+  }
+
+  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
+  // The output flags of every failing case: both point into the test's folder.
+  std::string Outputs() const { return " --output=" + Quote(Path("out.vtu")) + " --report=" + Quote(Path("out.json")); }
+  std::string BoxScene(const std::string& mesh_file) const {
+    return "--mesh=" + Quote(Path(mesh_file)) + " --symmetry=reflection:0,0,0:1,0,0 --fix=slab:0,0,0:1,0,0:0.3";
+  }
+  std::string Cuboid() const { return "--scene=" + Quote(kScenes + "/cuboid_1k.json"); }
+
+  // Runs `binary args` + the output flags, expects a clean failure whose output contains every
+  // one of `expected`, and that the folder holds exactly what it held before.
+  void ExpectFailure(const std::string& binary, const std::string& args, const std::vector<std::string>& expected) {
+    const std::set<std::string> before = ListDirectory(dir_);
+    const RunResult r = Run(binary, args + Outputs());
+    SCOPED_TRACE(binary.substr(binary.rfind('/') + 1) + " " + args);
+    EXPECT_FALSE(r.signaled) << "crashed:\n" << r.output;
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    for (const std::string& text : expected) {
+      EXPECT_NE(r.output.find(text), std::string::npos) << "message lacks '" << text << "':\n" << r.output;
+    }
+    EXPECT_EQ(ListDirectory(dir_), before) << "files were left behind:\n" << r.output;
+  }
+
+  std::string dir_;
+};
+
+// --- A control: the good box scene runs and writes both outputs, and nothing else. ----------
+
+TEST_F(CliTest, TheGoodBoxSceneRunsAndLeavesOnlyItsOutputs) {
+  WriteFile(Path("box.mesh"), BoxMedit());
+  const RunResult r = Run(kEval, BoxScene("box.mesh") + " --load=all" + Outputs());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(ListDirectory(dir_), (std::set<std::string>{"box.mesh", "out.json", "out.vtu"})) << r.output;
+}
+
+// --- Broken mesh files. ------------------------------------------------------------------------
+
+TEST_F(CliTest, AMalformedMeshIsRejectedNamingTheFileAndLine) {
+  // Line 6 is the second vertex.
+  WriteFile(Path("bad.mesh"), ReplaceOnce(BoxMedit(), "\n-0.5 -0.25", "\n-0.5 oops"));
+  ExpectFailure(kEval, BoxScene("bad.mesh"), {"--mesh", "bad.mesh:6:"});
+  ExpectFailure(kOptimize, BoxScene("bad.mesh") + kQuick, {"--mesh", "bad.mesh:6:"});
+}
+
+TEST_F(CliTest, ATruncatedMeshIsRejectedNamingTheFileAndLine) {
+  const std::string good = BoxMedit();
+  WriteFile(Path("cut.mesh"), good.substr(0, good.find("Tetrahedra") + 20));
+  ExpectFailure(kEval, BoxScene("cut.mesh"), {"--mesh", "cut.mesh:"});
+  const std::string msh = ReadFile(kScenes + "/cuboid_1k.msh");
+  WriteFile(Path("cut.msh"), msh.substr(0, msh.size() / 2));
+  ExpectFailure(kEval, BoxScene("cut.msh"), {"--mesh", "cut.msh:"});
+}
+
+TEST_F(CliTest, BinaryGarbageIsRejectedWithoutACrash) {
+  std::mt19937 rng(7);
+  for (const char* name : {"garbage.msh", "garbage.mesh", "garbage.vtu", "garbage.node"}) {
+    std::string bytes(4096, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng());
+    WriteFile(Path(name), bytes);
+    if (std::string(name) == "garbage.node") WriteFile(Path("garbage.ele"), bytes);
+    ExpectFailure(kEval, BoxScene(name), {"--mesh", name});
+  }
+  // Gmsh binary header followed by garbage.
+  std::string bytes = "$MeshFormat\n4.1 1 8\n";
+  const int one = 1;
+  bytes.append(reinterpret_cast<const char*>(&one), sizeof(one));
+  bytes += "\n$EndMeshFormat\n$Nodes\n";
+  for (int i = 0; i < 512; ++i) bytes += static_cast<char>(rng());
+  WriteFile(Path("garbage_binary.msh"), bytes);
+  ExpectFailure(kEval, BoxScene("garbage_binary.msh"), {"--mesh", "garbage_binary.msh"});
+}
+
+TEST_F(CliTest, ANanCoordinateIsRejectedNamingTheFileAndLine) {
+  WriteFile(Path("nan.mesh"), ReplaceOnce(BoxMedit(), "\n-0.5 -0.25", "\n-0.5 nan"));
+  ExpectFailure(kEval, BoxScene("nan.mesh"), {"--mesh", "nan.mesh:6:"});
+}
+
+TEST_F(CliTest, AnIndexOutOfRangeIsRejectedNamingTheFileAndLine) {
+  const std::string good = BoxMedit();
+  // The first tet (line after "Tetrahedra\n24\n") gets node 999.
+  const size_t at = good.find("Tetrahedra\n") + std::string("Tetrahedra\n24\n").size();
+  std::string bad = good;
+  bad.replace(at, good.find(' ', at) - at, "999");
+  WriteFile(Path("range.mesh"), bad);
+  int line = 1;
+  for (size_t i = 0; i < at; ++i) line += good[i] == '\n';
+  ExpectFailure(kEval, BoxScene("range.mesh"), {"--mesh", "range.mesh:" + std::to_string(line) + ":", "999"});
+}
+
+TEST_F(CliTest, AnEmptyMeshIsRejectedNamingTheFile) {
+  const std::string good = BoxMedit();
+  WriteFile(Path("empty.mesh"), good.substr(0, good.find("Tetrahedra")) + "Tetrahedra\n0\nEnd\n");
+  ExpectFailure(kEval, BoxScene("empty.mesh"), {"--mesh", "empty.mesh"});
+  WriteFile(Path("nothing.msh"), "");
+  ExpectFailure(kEval, BoxScene("nothing.msh"), {"--mesh", "nothing.msh"});
+}
+
+TEST_F(CliTest, AZeroVolumeTetIsRejectedNamingTheElement) {
+  // Tet 0 gets four nodes of the face x = -1 (nodes 1, 6, 11, 16 in 1-based numbering).
+  const std::string good = BoxMedit();
+  const size_t at = good.find("Tetrahedra\n") + std::string("Tetrahedra\n24\n").size();
+  std::string bad = good;
+  bad.replace(at, good.find('\n', at) - at, "1 6 11 16 0");
+  WriteFile(Path("flat.mesh"), bad);
+  ExpectFailure(kEval, BoxScene("flat.mesh"), {"--mesh", "flat.mesh", "element 0"});
+}
+
+TEST_F(CliTest, AMissingMeshFileIsRejectedNamingIt) {
+  ExpectFailure(kEval, BoxScene("missing.msh"), {"--mesh", "missing.msh"});
+  ExpectFailure(kEval, BoxScene("mesh.unknown_extension"), {"--mesh", "mesh.unknown_extension"});
+}
+
+// --- Bad symmetry, supports and scene files. ----------------------------------------------------
+
+TEST_F(CliTest, AZeroNormalOrAxisAndAnOrderBelowTwoAreRejectedNamingTheFlag) {
+  ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0,0,0:0,0,0", {"--symmetry", "reflection:0,0,0:0,0,0"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:0,0,0:4", {"--symmetry", "cyclic:0,0,0:0,0,0:4"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:1,0,0:1", {"--symmetry", "cyclic:0,0,0:1,0,0:1"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=mirror:0,0,0:1,0,0", {"--symmetry", "mirror"});
+}
+
+TEST_F(CliTest, AFixedRegionThatCatchesNoNodeOrIsNotSymmetricIsRejected) {
+  ExpectFailure(kEval, Cuboid() + " --fix=box:10,10,10,11,11,11", {"box:10,10,10,11,11,11"});
+  ExpectFailure(kEval, Cuboid() + " --fix=box:0.5,-1,-1,3,1,1", {"not symmetric"});
+  ExpectFailure(kEval, Cuboid() + " --fix=slab:0,0,0:0,0,0:0.3", {"--fix", "slab:0,0,0:0,0,0:0.3"});
+  ExpectFailure(kEval, Cuboid() + " --fix=sphere:0,0,0:-1", {"--fix", "sphere:0,0,0:-1"});
+}
+
+TEST_F(CliTest, AMeshFarFromSymmetricUnderTheGivenGroupIsRejected) {
+  ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0.5,0,0:1,0,0 --fix=slab:0.5,0,0:1,0,0:0.3",
+                {"far from symmetric"});
+  ExpectFailure(kOptimize, Cuboid() + " --symmetry=cyclic:0,0,0:1,0,0:4 --fix=cylinder:0,0,0:1,0,0:0.1" + kQuick,
+                {"far from symmetric"});
+}
+
+TEST_F(CliTest, ASceneFileWithATypoKeyIsRejectedNamingTheKeyAndTheFile) {
+  WriteFile(Path("typo.json"), "{\"mesh\": \"" + kScenes + "/cuboid_1k.msh\", \"symetry\": \"reflection:0,0,0:1,0,0\", "
+                               "\"symmetry\": \"reflection:0,0,0:1,0,0\", \"fix\": \"slab:0,0,0:1,0,0:0.3\"}");
+  ExpectFailure(kEval, "--scene=" + Quote(Path("typo.json")), {"--scene", "typo.json", "symetry"});
+  WriteFile(Path("broken.json"), "{\"mesh\": \"cuboid_1k.msh\",");
+  ExpectFailure(kEval, "--scene=" + Quote(Path("broken.json")), {"--scene", "broken.json"});
+}
+
+TEST_F(CliTest, BadMaterialParametersAreRejectedNamingThem) {
+  ExpectFailure(kEval, Cuboid() + " --poisson_ratio=0.5", {"poisson_ratio"});
+  ExpectFailure(kEval, Cuboid() + " --youngs_modulus=-1", {"youngs_modulus"});
+  ExpectFailure(kEval, Cuboid() + " --youngs_modulus=nan", {"youngs_modulus"});
+}
+
+// --- Bad flags. ---------------------------------------------------------------------------------
+
+TEST_F(CliTest, AnUnexpectedPositionalArgumentIsRejected) {
+  ExpectFailure(kEval, Cuboid() + " stray_argument", {"unexpected argument", "stray_argument"});
+  ExpectFailure(kOptimize, Cuboid() + " stray_argument", {"unexpected argument", "stray_argument"});
+}
+
+TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
+  ExpectFailure(kEval, Cuboid() + " --frobnicate=1", {"frobnicate"});
+  ExpectFailure(kOptimize, Cuboid() + " --solver=newton" + kQuick, {"--solver", "newton"});
+  ExpectFailure(kOptimize, Cuboid() + " --samples=everywhere" + kQuick, {"--samples", "everywhere"});
+  ExpectFailure(kEval, Cuboid() + " --load=no_such_load", {"--load", "no_such_load"});
+  ExpectFailure(kEval, Cuboid() + " --vtu_encoding=zip", {"--vtu_encoding", "zip"});
+  ExpectFailure(kOptimize, Cuboid() + " --vtu_encoding=zip" + kQuick, {"--vtu_encoding", "zip"});
+}
+
+TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
+  ExpectFailure(kOptimize, Cuboid() + " --s_min=0.5 --s_max=0.2" + kQuick, {"--s_min", "--s_max"});
+  ExpectFailure(kOptimize, Cuboid() + " --s_min=0" + kQuick, {"--s_min"});
+  ExpectFailure(kOptimize, Cuboid() + " --s_min=nan" + kQuick, {"--s_min"});
+}
+
+TEST_F(CliTest, MoreTrainingForcesThanTheKernelAllowsAreRejected) {
+  ExpectFailure(kOptimize, Cuboid() + " --num_forces=1000000 --num_probe_loads=0 --num_held_out=0 --progress=false",
+                {"training forces"});
+  ExpectFailure(kOptimize, Cuboid() + " --num_forces=0" + kQuick, {"--num_forces"});
+}
+
+// --- Outputs that cannot be written, and materials that do not fit. -----------------------------
+
+TEST_F(CliTest, AnUnwritableOutputOrReportIsRejectedNamingThePath) {
+  for (const std::string& binary : {kEval, kOptimize}) {
+    const std::string quick = binary == kOptimize ? kQuick : "";
+    const std::set<std::string> before = ListDirectory(dir_);
+    for (const std::string& flag : {"--output=/nonexistent/dir/x.vtu", "--report=/nonexistent/dir/x.json"}) {
+      // The other output goes into the test folder: it must not be written either.
+      const std::string other = flag[2] == 'o' ? " --report=" + Quote(Path("r.json")) : " --output=" + Quote(Path("o.vtu"));
+      const RunResult r = Run(binary, Cuboid() + quick + " " + flag + other);
+      EXPECT_FALSE(r.signaled) << r.output;
+      EXPECT_EQ(r.exit_code, 1) << r.output;
+      EXPECT_NE(r.output.find(flag.substr(0, flag.find('='))), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("/nonexistent/dir/x."), std::string::npos) << r.output;
+      EXPECT_EQ(ListDirectory(dir_), before) << flag << ": files were left behind\n" << r.output;
+    }
+  }
+}
+
+TEST_F(CliTest, AMaterialOfAnotherMeshIsRejectedNamingTheFile) {
+  // A valid material of the small box scene, used with the cuboid.
+  WriteFile(Path("box.mesh"), BoxMedit());
+  const RunResult made = Run(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("box_material.vtu")));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("box_material.vtu")), {"--material", "box_material.vtu"});
+  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("no_such.vtu")), {"--material", "no_such.vtu"});
+  // The box's own material is accepted.
+  const RunResult ok = Run(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
+  WriteFile(Path("box.mesh"), BoxMedit());
+  const RunResult made = Run(kEval, BoxScene("box.mesh") + " --vtu_encoding=ascii --output=" + Quote(Path("m.vtu")));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  std::string vtu = ReadFile(Path("m.vtu"));
+  // The stiffness_scale array holds 24 ones; make the third one negative.
+  const size_t array = vtu.find("Name=\"stiffness_scale\"");
+  ASSERT_NE(array, std::string::npos);
+  size_t at = vtu.find('>', array) + 1;
+  for (int k = 0; k < 2; ++k) at = vtu.find('1', at) + 1;
+  at = vtu.find('1', at);
+  vtu.replace(at, 1, "-1");
+  WriteFile(Path("m.vtu"), vtu);
+  ExpectFailure(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("m.vtu")), {"--material", "m.vtu", "element 2"});
+}
+
+// --- Determinism of the whole program. ----------------------------------------------------------
+
+TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {
+  const std::string args = Cuboid() + " --num_forces=8 --num_probe_loads=4 --num_held_out=2 --max_iterations=5 --progress=false";
+  const RunResult a = Run(kOptimize, args + " --output=" + Quote(Path("a.vtu")));
+  const RunResult b = Run(kOptimize, args + " --output=" + Quote(Path("b.vtu")));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const std::string va = ReadFile(Path("a.vtu")), vb = ReadFile(Path("b.vtu"));
+  EXPECT_GT(va.size(), 1000u);
+  EXPECT_TRUE(va == vb) << "the two runs wrote different .vtu files";
+}
+
+}  // namespace

@@ -1,0 +1,147 @@
+#include "symmat/dynamics/mass_objective.h"
+
+#include <gtest/gtest.h>
+
+#include "symmat/dynamics/mass_parameterization.h"
+#include "symmat/dynamics/optimize_mass.h"
+#include "symmat/dynamics/rest_acceleration.h"
+#include "symmat/fem/dof_map.h"
+#include "tests/dynamics/dynamics_fixture.h"
+
+namespace symmat {
+namespace testing {
+namespace {
+
+Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
+  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
+  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
+  return S * selector;
+}
+
+struct MassProblem {
+  DynamicsScene scene;
+  Eigen::VectorXd s;
+  std::unique_ptr<RestAccelerationSystem> system;
+  std::unique_ptr<MassParameterization> parameterization;
+  std::unique_ptr<MassObjective> objective;
+
+  MassProblem() {
+    const StaticSetup& setup = *scene.setup;
+    s = UniformVector(scene.mesh.num_tets(), 5, 0.5, 1.0);
+    system = std::make_unique<RestAccelerationSystem>(setup, s, 0.01);
+    std::string error;
+    EXPECT_TRUE(system->Initialize(&error)) << error;
+    parameterization = std::make_unique<MassParameterization>(system->lumped_mass(), setup.node_is_fixed());
+    Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 3);
+    loads << scene.Load("random:1"), scene.Load("random:2"), scene.Load("bump:3");
+    const AsymmetryOperator& op = setup.volume_operator();
+    objective = std::make_unique<MassObjective>(system.get(), parameterization.get(), FreeColumns(op.S, setup.dofs()),
+                                                op.row_weights, RestrictRows(setup.dofs(), loads),
+                                                setup.FreeDofVolumes(), /*weight_fidelity=*/2.0, /*weight_reg=*/0.5);
+    EXPECT_TRUE(objective->Initialize(&error)) << error;
+  }
+};
+
+// Central difference of J along d at q, against gradient . d.
+double DirectionalError(const MassObjective& objective, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
+                        const Eigen::VectorXd& gradient) {
+  const double step = 1e-5;
+  double plus = 0, minus = 0;
+  std::string error;
+  EXPECT_TRUE(objective.EvaluateObjective(q + step * d, &plus, nullptr, nullptr, &error)) << error;
+  EXPECT_TRUE(objective.EvaluateObjective(q - step * d, &minus, nullptr, nullptr, &error)) << error;
+  const double fd = (plus - minus) / (2 * step);
+  return std::abs(fd - gradient.dot(d)) / std::max(std::abs(fd), 1e-12);
+}
+
+TEST(MassParameterization, KeepsFreeMassExactlyAndFixedNodesAtOne) {
+  DynamicsScene scene;
+  const Eigen::VectorXd m = scene.setup->nodal_volumes();
+  const MassParameterization p(m, scene.setup->node_is_fixed());
+  ASSERT_GT(scene.setup->num_fixed_nodes(), 0);
+  const Eigen::VectorXd r = p.MassScale(UniformVector(p.num_parameters(), 3, 0.2, 5.0));
+  EXPECT_NEAR(p.FreeMass(r) / p.reference_free_mass(), 1.0, 1e-14);
+  for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
+    if (scene.setup->node_is_fixed()[n]) EXPECT_EQ(r[n], 1.0);
+  }
+  // Invariant to the scale of q, and the identity at q = 1.
+  const Eigen::VectorXd q = UniformVector(p.num_parameters(), 4, 0.5, 2.0);
+  EXPECT_LT((p.MassScale(q) - p.MassScale(3.0 * q)).norm(), 1e-12);
+  EXPECT_LT((p.MassScale(Eigen::VectorXd::Ones(p.num_parameters())).array() - 1).abs().maxCoeff(), 1e-14);
+}
+
+TEST(MassObjective, IsOneAtUnitMassWithNoFidelityOrRegularizerCost) {
+  MassProblem problem;
+  double value = 0;
+  MassObjectiveTerms terms;
+  std::string error;
+  ASSERT_TRUE(problem.objective->EvaluateObjective(Eigen::VectorXd::Ones(problem.objective->NumParameters()), &value,
+                                                   nullptr, &terms, &error)) << error;
+  EXPECT_NEAR(terms.asymmetry, 1.0, 1e-12);
+  EXPECT_NEAR(terms.fidelity, 0.0, 1e-20);
+  EXPECT_NEAR(terms.regularizer, 0.0, 1e-20);
+}
+
+TEST(MassObjective, AdjointGradientMatchesCentralDifferences) {
+  MassProblem problem;
+  const int n = problem.objective->NumParameters();
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Eigen::VectorXd q = UniformVector(n, 10 + seed, 0.4, 2.5);
+    double value = 0;
+    Eigen::VectorXd gradient;
+    std::string error;
+    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, nullptr, &error)) << error;
+    const Eigen::VectorXd d = UniformVector(n, 20 + seed, -1, 1).normalized();
+    EXPECT_LT(DirectionalError(*problem.objective, q, d, gradient), 1e-5) << "seed " << seed;
+  }
+}
+
+TEST(MassObjective, DirectionalCheckRejectsAGradientWithoutTheNormalization) {
+  // The same check fails for dJ/dr read as dJ/dq (the chain rule of the mass-preserving
+  // normalization dropped), so the check above can fail.
+  MassProblem problem;
+  const int n = problem.objective->NumParameters();
+  const Eigen::VectorXd q = UniformVector(n, 31, 0.4, 2.5);
+  double value = 0;
+  Eigen::VectorXd gradient;
+  std::string error;
+  ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, nullptr, &error)) << error;
+  // Undo the projection: a wrong gradient that differs by a component along the masses.
+  const Eigen::VectorXd wrong = gradient + 0.1 * gradient.norm() * Eigen::VectorXd::Ones(n).normalized();
+  const Eigen::VectorXd d = Eigen::VectorXd::Ones(n).normalized() + 0.1 * UniformVector(n, 32, -1, 1).normalized();
+  EXPECT_GT(DirectionalError(*problem.objective, q, d, wrong), 1e-3);
+  EXPECT_LT(DirectionalError(*problem.objective, q, d, gradient), 1e-5);
+}
+
+TEST(OptimizeMass, LowersTheTrainingAsymmetryAndKeepsTheFreeMass) {
+  DynamicsScene scene;
+  MassOptimizationOptions options;
+  options.num_random_loads = 6;
+  options.num_bump_loads = 4;
+  options.max_iterations = 30;
+  options.progress = false;
+  MassOptimizationResult result;
+  std::string error;
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error))
+      << error;
+  EXPECT_LT(result.final_terms.asymmetry, 0.95 * result.initial_terms.asymmetry);
+  EXPECT_NEAR(result.free_mass_after / result.free_mass_before, 1.0, 1e-12);
+  EXPECT_EQ(result.time_step, 0.01);
+  for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
+    if (scene.setup->node_is_fixed()[n]) EXPECT_EQ(result.r[n], 1.0);
+  }
+}
+
+TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheHeldOutLoads) {
+  DynamicsScene scene;
+  MassOptimizationOptions options;
+  options.first_seed = 990;
+  MassOptimizationResult result;
+  std::string error;
+  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error));
+  EXPECT_NE(error.find("held-out"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace testing
+}  // namespace symmat
