@@ -54,8 +54,8 @@ DEFINE_bool(optimize_mass, false,
 DEFINE_double(mass_time_step, 0.01, "Time step h the mass scale is trained for (it holds at this h only).");
 DEFINE_double(r_min, 0.2, "Lower bound of the mass scale.");
 DEFINE_double(r_max, 5.0, "Upper bound of the mass scale.");
-DEFINE_double(mass_weight_fidelity, 1.0, "Weight of the fidelity to the unscaled training accelerations.");
-DEFINE_double(mass_weight_reg, 0.01, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
+DEFINE_double(mass_weight_fidelity, 30.0, "Weight of the fidelity to the unscaled training accelerations.");
+DEFINE_double(mass_weight_reg, 0.1, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
 DEFINE_int32(mass_random_loads, 40, "Training loads random:1... (must stay below the held-out 1001).");
 DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
 DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");

@@ -8,7 +8,11 @@
 #   --no-build     use the binaries already in the build folder
 #   --work DIR     generated meshes, reports, logs (default /tmp/symmat_bench; never committed)
 #   --out DIR      results folder (default benchmarks/results)
-# Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh).
+# Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh), and to rerun a part:
+#   BENCH_FAMILIES   series to run (default "cuboid cross fan")
+#   BENCH_STEPS      steps to run (default "micro table1 mirror ratio analyze")
+#   BENCH_APPEND=1   keep the Table 1 runs already in WORK (a scene run again replaces its row)
+#   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and 150k tets (default 20 and 10)
 #
 # Steps: 1 build (Release, tests off) -> 2 meshes (series, mirrored symmetric references) ->
 # 3 micro-benchmarks (bm_fem, bm_energy) -> 4 Table 1 (symmat_optimize under /usr/bin/time -v;
@@ -37,6 +41,9 @@ while [[ $# -gt 0 ]]; do
 done
 PY=/usr/bin/python3
 GMSH=${GMSH:-gmsh}
+FAMILIES=${BENCH_FAMILIES:-cuboid cross fan}
+STEPS=" ${BENCH_STEPS:-micro table1 mirror ratio analyze} "
+step() { [[ $STEPS == *" $1 "* ]]; }
 mkdir -p "$WORK/series" "$WORK/scenes" "$WORK/reports" "$OUT"
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
 
@@ -74,7 +81,7 @@ if [[ $QUICK == 1 ]]; then
   done
   MIRROR_H="0.196"
 else
-  for family in cuboid cross fan; do
+  for family in $FAMILIES; do
     if ! ls "$WORK/series/${family}"_h*.msh >/dev/null 2>&1 || [[ $(ls "$WORK/series/${family}"_h*.msh | wc -l) -lt 6 ]]; then
       log "meshing the $family series"
       GMSH=$GMSH "$ROOT/scripts/generate_scenes.sh" --series "$family" "$WORK/series" >>"$WORK/series.log"
@@ -99,25 +106,31 @@ for h in $MIRROR_H; do
 done
 
 # 3. Micro-benchmarks (Google Benchmark, CSV).
-if [[ $QUICK == 1 ]]; then
+if ! step micro; then :
+elif [[ $QUICK == 1 ]]; then
   MICRO_SCENES="$ROOT/scenes/cuboid_1k.json,$ROOT/scenes/cuboid_5k.json,$ROOT/scenes/cuboid_12k.json"
   GB_FLAGS=(--benchmark_repetitions=3 --benchmark_min_time=0.05 --benchmark_report_aggregates_only=true --benchmark_format=csv)
 else
   MICRO_SCENES=$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | head -3 | paste -sd,)
   GB_FLAGS=(--benchmark_repetitions=5 --benchmark_min_time=0.1 --benchmark_report_aggregates_only=true --benchmark_format=csv)
 fi
-log "bm_fem on $MICRO_SCENES"
-SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_FEM" "${GB_FLAGS[@]}" >"$OUT/bm_fem.csv" 2>"$WORK/bm_fem.log"
-log "bm_energy"
-SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_ENERGY" "${GB_FLAGS[@]}" >"$OUT/bm_energy.csv" 2>"$WORK/bm_energy.log"
+if step micro; then
+  log "bm_fem on $MICRO_SCENES"
+  SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_FEM" "${GB_FLAGS[@]}" >"$OUT/bm_fem.csv" 2>"$WORK/bm_fem.log"
+  log "bm_energy"
+  SYMMAT_BENCH_SCENES=$MICRO_SCENES "$BM_ENERGY" "${GB_FLAGS[@]}" >"$OUT/bm_energy.csv" 2>"$WORK/bm_energy.log"
+fi
 
 # 4. Table 1: symmat_optimize on every scene, under /usr/bin/time -v.
 # Only the coarse meshes run to convergence (at most 500 iterations, the paper's limit); bigger
 # ones are capped (time per iteration is what they measure): 20 iterations, 10 above HUGE.
 BIG=4000; HUGE=150000
 if [[ $QUICK == 1 ]]; then ITER_SMALL=50; else ITER_SMALL=500; fi
-ITER_BIG=20; ITER_HUGE=10
-while read -r family scene; do
+ITER_BIG=${BENCH_ITER_BIG:-20}; ITER_HUGE=${BENCH_ITER_HUGE:-10}
+RUNS="$WORK/reports/table1_runs.txt"
+[[ ${BENCH_APPEND:-0} == 1 ]] || : >"$RUNS"
+touch "$RUNS"
+step table1 && while read -r family scene; do
   name=$(basename "$scene" .json)
   # The size decides the iteration cap: read it from a cheap solve-only run first.
   "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>"$WORK/reports/$name.solve.log"
@@ -127,14 +140,15 @@ while read -r family scene; do
   /usr/bin/time -v -o "$WORK/reports/$name.time.txt" "$OPT" --scene="$scene" --progress=false \
     --max_iterations="$iters" --num_held_out=20 --report="$WORK/reports/$name.opt.json" \
     >"$WORK/reports/$name.opt.log" 2>&1 || log "symmat_optimize failed on $name (see $WORK/reports/$name.opt.log)"
-  echo "$family $name $iters" >>"$WORK/reports/table1_runs.txt.new"
+  grep -v " $name " "$RUNS" >"$RUNS.new" || true
+  echo "$family $name $iters" >>"$RUNS.new"
+  mv "$RUNS.new" "$RUNS"
 done <"$SCENES_TXT"
-mv "$WORK/reports/table1_runs.txt.new" "$WORK/reports/table1_runs.txt"
 
 # 5. The exactly symmetric references, measured with the same loads.
 LOADS="down_ends,outward$(for k in $(seq 1001 1020); do printf ',random:%d' "$k"; done)"
-: >"$WORK/reports/mirror_runs.txt"
-for scene in "${MIRRORS[@]}"; do
+step mirror && : >"$WORK/reports/mirror_runs.txt"
+step mirror && for scene in "${MIRRORS[@]}"; do
   name=$(basename "$scene" .json)
   log "symmat_eval $name"
   "$EVAL" --scene="$scene" --load="$LOADS" --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
@@ -143,10 +157,10 @@ for scene in "${MIRRORS[@]}"; do
 done
 
 # 6. One optimizer iteration against one factorization + one 40-RHS solve, side by side.
-: >"$WORK/reports/ratio_runs.txt"
+step ratio && : >"$WORK/reports/ratio_runs.txt"
 RATIO_SCENES=("$ROOT/scenes/cuboid_12k.json")
-[[ $QUICK == 0 ]] && RATIO_SCENES+=("$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | sed -n 5p)")
-for scene in "${RATIO_SCENES[@]}"; do
+[[ $QUICK == 0 ]] && [[ -n $(awk '$1 == "cuboid"' "$SCENES_TXT" | sed -n 5p) ]] && RATIO_SCENES+=("$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | sed -n 5p)")
+step ratio && for scene in "${RATIO_SCENES[@]}"; do
   name=$(basename "$scene" .json)
   if [[ $QUICK == 1 ]]; then flags=(--repetitions=3 --lbfgs_iterations=5); else flags=(--repetitions=5 --lbfgs_iterations=10); fi
   [[ $name == cuboid_h* ]] && flags=(--repetitions=3 --lbfgs_iterations=3)
@@ -156,6 +170,7 @@ for scene in "${RATIO_SCENES[@]}"; do
 done
 
 # 7. CSVs, fits, plots, summary.
+step analyze || exit 0
 log "analyzing"
 "$PY" "$ROOT/benchmarks/scripts/analyze.py" --work "$WORK" --out "$OUT" --mode "$([[ $QUICK == 1 ]] && echo quick || echo full)"
 log "done: $OUT"

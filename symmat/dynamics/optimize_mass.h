@@ -29,8 +29,8 @@ struct MassOptimizationOptions {
   double time_step = 0.01;  // h of (M(r) + h^2 K(s)) a = f, seconds
   double r_min = 0.2;
   double r_max = 5.0;
-  double weight_fidelity = 1.0;  // w_f
-  double weight_reg = 0.01;      // w_r
+  double weight_fidelity = 30.0;  // w_f
+  double weight_reg = 0.1;       // w_r
   int num_random_loads = 40;     // random:first_seed ... (must stay below the held-out 1001)
   int num_bump_loads = 20;       // bump:first_seed ...
   int first_seed = 1;

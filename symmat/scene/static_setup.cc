@@ -158,7 +158,24 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
     warnings->push_back(msg.str());
   }
 
-  const DofMap dofs = MakeDofMap(mesh.num_nodes(), setup->node_is_fixed_);
+  // Nodes no tet references have no stiffness: they get no dofs (their displacement stays 0),
+  // or K would be singular.
+  std::vector<bool> no_dofs = setup->node_is_fixed_;
+  std::vector<bool> referenced(mesh.num_nodes(), false);
+  for (int t = 0; t < mesh.num_tets(); ++t)
+    for (int j = 0; j < 4; ++j) referenced[mesh.T(t, j)] = true;
+  int unreferenced = 0;
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    if (!referenced[n]) {
+      no_dofs[n] = true;
+      ++unreferenced;
+    }
+  }
+  if (unreferenced > 0 && warnings != nullptr) {
+    warnings->push_back(std::to_string(unreferenced) +
+                        " nodes belong to no tet; they are left out of the solve (displacement 0)");
+  }
+  const DofMap dofs = MakeDofMap(mesh.num_nodes(), no_dofs);
   setup->assembler_ = std::make_unique<StiffnessAssembler>(mesh, dofs, material.youngs_modulus,
                                                            material.poisson_ratio);
   setup->nodal_volumes_ = NodalVolumes(mesh);

@@ -42,7 +42,7 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-RunResult Run(const std::string& binary, const std::string& args) {
+RunResult RunProgram(const std::string& binary, const std::string& args) {
   RunResult result;
   const std::string command = Quote(binary) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
@@ -144,7 +144,7 @@ class CliTest : public ::testing::Test {
   // one of `expected`, and that the folder holds exactly what it held before.
   void ExpectFailure(const std::string& binary, const std::string& args, const std::vector<std::string>& expected) {
     const std::set<std::string> before = ListDirectory(dir_);
-    const RunResult r = Run(binary, args + Outputs());
+    const RunResult r = RunProgram(binary, args + Outputs());
     SCOPED_TRACE(binary.substr(binary.rfind('/') + 1) + " " + args);
     EXPECT_FALSE(r.signaled) << "crashed:\n" << r.output;
     EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -162,7 +162,7 @@ class CliTest : public ::testing::Test {
 
 TEST_F(CliTest, TheGoodBoxSceneRunsAndLeavesOnlyItsOutputs) {
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult r = Run(kEval, BoxScene("box.mesh") + " --load=all" + Outputs());
+  const RunResult r = RunProgram(kEval, BoxScene("box.mesh") + " --load=all" + Outputs());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(ListDirectory(dir_), (std::set<std::string>{"box.mesh", "out.json", "out.vtu"})) << r.output;
 }
@@ -318,7 +318,7 @@ TEST_F(CliTest, AnUnwritableOutputOrReportIsRejectedNamingThePath) {
     for (const std::string& flag : {"--output=/nonexistent/dir/x.vtu", "--report=/nonexistent/dir/x.json"}) {
       // The other output goes into the test folder: it must not be written either.
       const std::string other = flag[2] == 'o' ? " --report=" + Quote(Path("r.json")) : " --output=" + Quote(Path("o.vtu"));
-      const RunResult r = Run(binary, Cuboid() + quick + " " + flag + other);
+      const RunResult r = RunProgram(binary, Cuboid() + quick + " " + flag + other);
       EXPECT_FALSE(r.signaled) << r.output;
       EXPECT_EQ(r.exit_code, 1) << r.output;
       EXPECT_NE(r.output.find(flag.substr(0, flag.find('='))), std::string::npos) << r.output;
@@ -331,18 +331,18 @@ TEST_F(CliTest, AnUnwritableOutputOrReportIsRejectedNamingThePath) {
 TEST_F(CliTest, AMaterialOfAnotherMeshIsRejectedNamingTheFile) {
   // A valid material of the small box scene, used with the cuboid.
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult made = Run(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("box_material.vtu")));
+  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("box_material.vtu")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("box_material.vtu")), {"--material", "box_material.vtu"});
   ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("no_such.vtu")), {"--material", "no_such.vtu"});
   // The box's own material is accepted.
-  const RunResult ok = Run(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
+  const RunResult ok = RunProgram(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
 TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult made = Run(kEval, BoxScene("box.mesh") + " --vtu_encoding=ascii --output=" + Quote(Path("m.vtu")));
+  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --vtu_encoding=ascii --output=" + Quote(Path("m.vtu")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   std::string vtu = ReadFile(Path("m.vtu"));
   // The stiffness_scale array holds 24 ones; make the third one negative.
@@ -360,8 +360,8 @@ TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {
   const std::string args = Cuboid() + " --num_forces=8 --num_probe_loads=4 --num_held_out=2 --max_iterations=5 --progress=false";
-  const RunResult a = Run(kOptimize, args + " --output=" + Quote(Path("a.vtu")));
-  const RunResult b = Run(kOptimize, args + " --output=" + Quote(Path("b.vtu")));
+  const RunResult a = RunProgram(kOptimize, args + " --output=" + Quote(Path("a.vtu")));
+  const RunResult b = RunProgram(kOptimize, args + " --output=" + Quote(Path("b.vtu")));
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
   const std::string va = ReadFile(Path("a.vtu")), vb = ReadFile(Path("b.vtu"));

@@ -56,6 +56,26 @@ TEST_F(StaticSetupTest, BuildsTheCuboidSceneWithItsOperators) {
   EXPECT_EQ(setup->FreeDofVolumes().size(), setup->dofs().num_free());
 }
 
+TEST_F(StaticSetupTest, LeavesNodesThatBelongToNoTetOutOfTheSolve) {
+  TetMesh mesh = *mesh_;
+  mesh.V.conservativeResize(mesh.num_nodes() + 1, Eigen::NoChange);
+  mesh.V.row(mesh.num_nodes() - 1) << 1.0, 0.0, 0.0;  // inside the cuboid, in no tet
+  std::string error;
+  std::vector<std::string> warnings;
+  const auto setup =
+      StaticSetup::Create(mesh, mirror_, Regions("slab:0,0,0:1,0,0:0.3"), MaterialParameters(), &warnings, &error);
+  ASSERT_TRUE(setup) << error;
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(HasText(warnings[0], "1 nodes belong to no tet"));
+  EXPECT_EQ(setup->dofs().num_free(), 3 * (mesh.num_nodes() - 1 - setup->num_fixed_nodes()));
+  Eigen::MatrixXd u;
+  ASSERT_TRUE(setup->Solve(Eigen::VectorXd::Ones(mesh.num_tets()),
+                           Eigen::MatrixXd::Constant(3 * mesh.num_nodes(), 1, 1e-3), &u, &error))
+      << error;
+  EXPECT_TRUE(u.allFinite());
+  EXPECT_EQ(u.bottomRows(3).norm(), 0.0);
+}
+
 TEST_F(StaticSetupTest, RejectsAFixRegionThatCatchesNoNode) {
   const std::string error = CreateError(mirror_, "box:10,10,10,11,11,11");
   EXPECT_TRUE(HasText(error, "box:10,10,10,11,11,11")) << error;

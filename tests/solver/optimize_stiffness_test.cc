@@ -44,6 +44,7 @@ StiffnessOptimizationOptions FastOptions(int iterations) {
   options.max_iterations = iterations;
   options.progress = false;
   options.training.num_forces = 10;
+  options.num_probe_loads = 5;
   return options;
 }
 
@@ -85,7 +86,7 @@ TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
   EXPECT_LT(result.final_asymmetry, 0.7);
   EXPECT_NEAR(result.final_asymmetry + options.weight_reg * result.final_regularizer,
               result.summary.final_objective, 1e-9);
-  EXPECT_EQ(result.training.F.cols(), 10);
+  EXPECT_EQ(result.training.F.cols(), 10 + 5);  // modes and probe loads
   const std::vector<double> before = HeldOutAsymmetry(c, Eigen::VectorXd::Ones(c.mesh.num_tets()));
   const std::vector<double> after = HeldOutAsymmetry(c, result.s);
   for (size_t j = 0; j < before.size(); ++j) {
