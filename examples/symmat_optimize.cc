@@ -40,6 +40,7 @@ DEFINE_string(force_model, "density",
               "nodal (mode used as nodal forces, as in the paper).");
 DEFINE_int32(num_probe_loads, 30, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
+DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
@@ -77,6 +78,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->max_iterations = FLAGS_max_iterations;
   options->tolerance = FLAGS_tolerance;
   options->precondition = FLAGS_precondition;
+  options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
   options->progress = FLAGS_progress;

@@ -12,7 +12,9 @@
 #   BENCH_FAMILIES   series to run (default "cuboid cross fan")
 #   BENCH_STEPS      steps to run (default "micro table1 mirror ratio analyze")
 #   BENCH_APPEND=1   keep the Table 1 runs already in WORK (a scene run again replaces its row)
-#   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and 150k tets (default 20 and 10)
+#   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and above BENCH_HUGE tets (20, 10)
+#   BENCH_HUGE       default 150000
+#   BENCH_ONLY       extended regex: run Table 1 only on scene names that match
 #
 # Steps: 1 build (Release, tests off) -> 2 meshes (series, mirrored symmetric references) ->
 # 3 micro-benchmarks (bm_fem, bm_energy) -> 4 Table 1 (symmat_optimize under /usr/bin/time -v;
@@ -87,7 +89,8 @@ else
       GMSH=$GMSH "$ROOT/scripts/generate_scenes.sh" --series "$family" "$WORK/series" >>"$WORK/series.log"
     fi
     template="$ROOT/scenes/${family}_2k.json"; [[ $family == cuboid ]] && template="$ROOT/scenes/cuboid_1k.json"
-    for msh in $(ls "$WORK/series/${family}"_h*.msh | sort -t h -k2 -g -r); do
+    # coarse to fine: by the h in the name, decreasing
+    for msh in $(ls "$WORK/series/${family}"_h*.msh | awk -F_h '{print $NF, $0}' | sort -g -r | cut -d' ' -f2); do
       name=$(basename "$msh" .msh)
       echo "$family $(make_scene "$template" "$msh" "$name")" >>"$SCENES_TXT"
     done
@@ -124,7 +127,7 @@ fi
 # 4. Table 1: symmat_optimize on every scene, under /usr/bin/time -v.
 # Only the coarse meshes run to convergence (at most 500 iterations, the paper's limit); bigger
 # ones are capped (time per iteration is what they measure): 20 iterations, 10 above HUGE.
-BIG=4000; HUGE=150000
+BIG=4000; HUGE=${BENCH_HUGE:-150000}
 if [[ $QUICK == 1 ]]; then ITER_SMALL=50; else ITER_SMALL=500; fi
 ITER_BIG=${BENCH_ITER_BIG:-20}; ITER_HUGE=${BENCH_ITER_HUGE:-10}
 RUNS="$WORK/reports/table1_runs.txt"
@@ -132,6 +135,7 @@ RUNS="$WORK/reports/table1_runs.txt"
 touch "$RUNS"
 step table1 && while read -r family scene; do
   name=$(basename "$scene" .json)
+  [[ -n ${BENCH_ONLY:-} ]] && ! [[ $name =~ $BENCH_ONLY ]] && continue
   # The size decides the iteration cap: read it from a cheap solve-only run first.
   "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>"$WORK/reports/$name.solve.log"
   tets=$(awk -F= '$1 == "tets" {print $2}' "$WORK/reports/$name.solve.txt")
@@ -159,7 +163,8 @@ done
 # 6. One optimizer iteration against one factorization + one 40-RHS solve, side by side.
 step ratio && : >"$WORK/reports/ratio_runs.txt"
 RATIO_SCENES=("$ROOT/scenes/cuboid_12k.json")
-[[ $QUICK == 0 ]] && [[ -n $(awk '$1 == "cuboid"' "$SCENES_TXT" | sed -n 5p) ]] && RATIO_SCENES+=("$(awk '$1 == "cuboid" {print $2}' "$SCENES_TXT" | sed -n 5p)")
+# and the cuboid series member of about 100k tets (h = 0.0574)
+[[ $QUICK == 0 && -f $WORK/scenes/cuboid_h0.0574.json ]] && RATIO_SCENES+=("$WORK/scenes/cuboid_h0.0574.json")
 step ratio && for scene in "${RATIO_SCENES[@]}"; do
   name=$(basename "$scene" .json)
   if [[ $QUICK == 1 ]]; then flags=(--repetitions=3 --lbfgs_iterations=5); else flags=(--repetitions=5 --lbfgs_iterations=10); fi

@@ -109,7 +109,7 @@ def read_benchmark_csv(path):
         if not m:
             continue
         rows.append({"kernel": m.group(1), "scene": m.group(2), "stat": m.group(3),
-                     "real_time_ms": float(r["real_time"]), "tets": float(r.get("tets") or 0),
+                     "real_time_ms": float(r["real_time"]), "cpu_time_ms": float(r["cpu_time"]), "tets": float(r.get("tets") or 0),
                      "free_dofs": float(r.get("free_dofs") or 0),
                      "extra": {k: r[k] for k in ("nnz_L", "forces", "rhs", "points", "kernel_dofs", "inside_fraction")
                                if r.get(k)}})
@@ -154,6 +154,10 @@ def main():
                "iterations": it, "max_iterations": int(max_iters), "evaluations": r["evaluations"],
                "capped": "yes" if it >= int(max_iters) else "no",
                "s_per_iteration": r["optimization_seconds"] / max(it, 1),
+               # optimization_seconds also holds Initialize() (analysis, factorization, solve) and the
+               # Gauss-Newton preconditioner, about two evaluations' worth: amortized over only a few
+               # iterations they inflate s/iter, so also estimate the cost of one evaluation.
+               "s_per_eval_est": r["optimization_seconds"] / (r["evaluations"] + 2),
                "total_s": r["training_seconds"] + r["optimization_seconds"],
                "wall_s": t.get("wall_s", float("nan")), "peak_rss_mb": t.get("peak_rss_mb", float("nan")),
                "factorization_s": s.get("factorization_seconds", float("nan")),
@@ -167,7 +171,7 @@ def main():
             row["l2_rel_%s_after" % k] = named_a[k]
         table.append(row)
     fields = ["family", "scene", "nodes", "tets", "rows_S", "kernel_dofs", "nnz_L", "forces", "training_s",
-              "optimization_s", "iterations", "max_iterations", "capped", "evaluations", "s_per_iteration",
+              "optimization_s", "iterations", "max_iterations", "capped", "evaluations", "s_per_iteration", "s_per_eval_est",
               "total_s", "wall_s", "peak_rss_mb", "factorization_s", "solve1_s", "solve40_s",
               "median_l2_rel_random_before", "median_l2_rel_random_after", "reduction_random", "solver_message"]
     write_csv(os.path.join(out, "table1.csv"), table, fields)
@@ -175,38 +179,42 @@ def main():
     md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads, L-BFGS-B, "
               "Gauss-Newton preconditioner)\n")
     md.append("Only meshes up to 4k tets ran to convergence (cap 500, or 50 in quick mode); bigger ones "
-              "ran with `--max_iterations=20` (10 above 150k tets; column `cap`): their optimization "
-              "time is for those iterations, not to convergence; compare `s/iter` (optimization time / "
+              "ran with the small iteration cap in the `(cap)` column (20; fewer for the largest meshes): "
+              "their optimization time is for those iterations, not to convergence; compare `s/iter` (optimization time / "
               "iterations, so it includes the one-time Initialize() and preconditioner). `kernel` is "
               "TrainingForces::num_dofs (with the default density force model, every free dof). "
               "`total` = training + optimization as reported; `wall` and `RSS` are the whole process "
               "(mesh reading, setup, evaluations before and after) from `/usr/bin/time -v`.\n")
-    md.append("| scene | vertices | tets | rows S | kernel | nnz(L) | training s | optimization s | iterations (cap) | s/iter | total s | wall s | peak RSS MB |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    md.append("`s/eval` = optimization time / (evaluations + 2): Initialize() and the preconditioner cost about "
+              "two evaluations, which inflate `s/iter` when only a few iterations ran.\n")
+    md.append("| scene | vertices | tets | rows S | kernel | nnz(L) | training s | optimization s | iterations (cap) | evaluations | s/iter | s/eval | total s | wall s | peak RSS MB |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in table:
-        md.append("| %s | %d | %d | %d | %d | %.2gM | %.2f | %.2f | %d (%d) | %.3f | %.1f | %.1f | %.0f |" % (
+        md.append("| %s | %d | %d | %d | %d | %.2gM | %.2f | %.2f | %d (%d) | %d | %.3f | %.3f | %.1f | %.1f | %.0f |" % (
             r["scene"], r["nodes"], r["tets"], r["rows_S"], r["kernel_dofs"], r["nnz_L"] / 1e6, r["training_s"],
-            r["optimization_s"], r["iterations"], r["max_iterations"], r["s_per_iteration"], r["total_s"],
+            r["optimization_s"], r["iterations"], r["max_iterations"], r["evaluations"], r["s_per_iteration"],
+            r["s_per_eval_est"], r["total_s"],
             r["wall_s"], r["peak_rss_mb"]))
 
     # ---- Growth exponents -------------------------------------------------------------------
     exps = []
     md.append("\n## Growth exponents (least squares of log time on log tets, all sizes of a series)\n")
-    md.append("| family | sizes | training | time per iteration | factorization | wall (mixed caps) | peak RSS |")
-    md.append("|---|---|---|---|---|---|---|")
+    md.append("| family | sizes | training | time per iteration | time per evaluation | factorization | wall (mixed caps) | peak RSS |")
+    md.append("|---|---|---|---|---|---|---|---|")
     for family in sorted({r["family"] for r in table}):
         rows = [r for r in table if r["family"] == family]
         tets = [r["tets"] for r in rows]
         e = {"family": family, "sizes": len(rows), "tets_min": min(tets), "tets_max": max(tets)}
-        for q in ("training_s", "s_per_iteration", "factorization_s", "wall_s", "peak_rss_mb"):
+        for q in ("training_s", "s_per_iteration", "s_per_eval_est", "factorization_s", "wall_s", "peak_rss_mb"):
             f = fit_loglog(tets, [r[q] for r in rows])
             e["exponent_" + q] = f[1] if f else float("nan")
         exps.append(e)
-        md.append("| %s | %d (%d..%d tets) | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+        md.append("| %s | %d (%d..%d tets) | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
             family, len(rows), min(tets), max(tets), e["exponent_training_s"], e["exponent_s_per_iteration"],
+            e["exponent_s_per_eval_est"],
             e["exponent_factorization_s"], e["exponent_wall_s"], e["exponent_peak_rss_mb"]))
     write_csv(os.path.join(out, "exponents.csv"), exps,
-              ["family", "sizes", "tets_min", "tets_max", "exponent_training_s", "exponent_s_per_iteration",
+              ["family", "sizes", "tets_min", "tets_max", "exponent_training_s", "exponent_s_per_iteration", "exponent_s_per_eval_est",
                "exponent_factorization_s", "exponent_wall_s", "exponent_peak_rss_mb"])
 
     # ---- Targets -------------------------------------------------------------------------------
@@ -221,6 +229,11 @@ def main():
                       r12["scene"], r12["tets"], r12["iterations"], r12["solver_message"], r12["training_s"],
                       "met" if r12["training_s"] <= 2 else "NOT met", r12["optimization_s"],
                       "met" if r12["optimization_s"] <= 10 else "NOT met"))
+        conv = [r for r in table if r["family"] == "cuboid" and r["capped"] == "no"]
+        if conv and r12["capped"] == "yes":
+            iters = max(r["iterations"] for r in conv)
+            md.append("  Run to convergence with %d iterations (the most a converged run of the series needed), "
+                      "the optimization would take about %.0f s." % (iters, r12["s_per_iteration"] * iters))
     for fam in ("cuboid", "cross", "fan"):
         r100 = nearest(fam, 100000)
         if r100 and r100["tets"] > 50000:
@@ -275,15 +288,18 @@ def main():
             if (kn, sc) in by:
                 row["tets"] = int(by[(kn, sc)]["tets"])
                 row[kn + "_ms"] = by[(kn, sc)]["real_time_ms"]
+                if kn == "BM_Locate":  # serial: its CPU time is what a loaded machine does not inflate
+                    row["BM_Locate_cpu_ms"] = by[(kn, sc)]["cpu_time_ms"]
+                    row["locate_us_per_point_cpu"] = by[(kn, sc)]["cpu_time_ms"] * 1e3 / 10000
         v, g, s70 = row.get("BM_EnergyValue_ms"), row.get("BM_EnergyValueAndGradient_ms"), row.get("BM_BlockSolve70_ms")
         if v and g and s70:
             row["gather_estimate_ms"] = g - v - s70
         if g and row.get("BM_Gather_ms"):
             row["gather_share_of_gradient_eval"] = row["BM_Gather_ms"] / g
         krows.append(row)
-    kfields = ["scene", "tets"] + [k + "_ms" for k in kernels] + ["gather_estimate_ms", "gather_share_of_gradient_eval"]
+    kfields = ["scene", "tets"] + [k + "_ms" for k in kernels] + ["BM_Locate_cpu_ms", "locate_us_per_point_cpu", "gather_estimate_ms", "gather_share_of_gradient_eval"]
     write_csv(os.path.join(out, "kernels.csv"), krows, kfields)
-    md.append("\n## Kernels (Google Benchmark medians, ms; Locate is per batch of 10,000 random points)\n")
+    md.append("\n## Kernels (Google Benchmark medians of wall time, ms; Locate is per batch of 10,000 random points of the bounding box enlarged by 10%, serial, so its CPU time is also given)\n")
     md.append("gather_estimate = EnergyValueAndGradient - EnergyValue - BlockSolve70 (the adjoint solve): "
               "the O(N |E| 144) gather plus S^T W S U; BM_Gather times the gather loop alone, and "
               "gather_share_of_gradient_eval = BM_Gather / EnergyValueAndGradient.\n")
@@ -349,20 +365,24 @@ def main():
                 continue
             need = math.exp((math.log(target) - fit_e[0]) / fit_e[1])
             solve_need = math.exp(fit_t[0] + fit_t[1] * math.log(need))
+            # Both ends from the fit: a single solve-time sample on a loaded machine is noisy.
+            solve_coarse_fit = math.exp(fit_t[0] + fit_t[1] * math.log(o["tets"]))
             maxt = max(r["tets"] for r in refined)
             answers.append({"metric": metric, "optimized_scene": o["scene"], "optimized_tets": o["tets"],
                             "optimized_l2_rel": target, "refined_tets_needed": need,
                             "element_ratio": need / o["tets"], "solve_s_optimized": o["static_solve_s"],
-                            "solve_s_needed": solve_need, "solve_time_ratio": solve_need / o["static_solve_s"],
+                            "solve_s_optimized_fit": solve_coarse_fit, "solve_s_needed": solve_need,
+                            "solve_time_ratio": solve_need / solve_coarse_fit,
                             "extrapolated": "yes" if need > maxt else "no"})
             md.append("  - to match the optimized %s (%d tets, l2_rel %.3e), plain refinement needs about %.3g tets = "
-                      "**%.3gx the elements** and **%.3gx the static solve time** (%.3g s vs %.3g s)%s." % (
-                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / o["static_solve_s"],
-                          solve_need, o["static_solve_s"],
+                      "**%.3gx the elements** and **%.3gx the static solve time** (fitted: %.3g s vs %.3g s; "
+                      "measured on the coarse mesh %.3g s)%s." % (
+                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / solve_coarse_fit,
+                          solve_need, solve_coarse_fit, o["static_solve_s"],
                           ", extrapolated beyond the largest mesh measured (%d tets)" % maxt if need > maxt else ""))
     write_csv(os.path.join(out, "speed_error_answer.csv"), answers,
               ["metric", "optimized_scene", "optimized_tets", "optimized_l2_rel", "refined_tets_needed",
-               "element_ratio", "solve_s_optimized", "solve_s_needed", "solve_time_ratio", "extrapolated"])
+               "element_ratio", "solve_s_optimized", "solve_s_optimized_fit", "solve_s_needed", "solve_time_ratio", "extrapolated"])
 
     # ---- Plots ----------------------------------------------------------------------------------
     dat = os.path.join(args.work, "plot")
@@ -371,13 +391,14 @@ def main():
     for fam in fams:
         with open(os.path.join(dat, "table1_%s.dat" % fam), "w") as f:
             for r in sorted((r for r in table if r["family"] == fam), key=lambda r: r["tets"]):
-                f.write("%d %g %g %g %g %g\n" % (r["tets"], r["training_s"], r["s_per_iteration"], r["factorization_s"],
-                                                 r["wall_s"], r["peak_rss_mb"]))
+                f.write("%d %g %g %g %g %g %g\n" % (r["tets"], r["training_s"], r["s_per_iteration"], r["factorization_s"],
+                                                    r["wall_s"], r["peak_rss_mb"], r["s_per_eval_est"]))
     plots = ",\\\n  ".join(
         "'%s/table1_%s.dat' u 1:%d w lp t '%s %s'" % (dat, fam, col, fam, lab)
-        for fam in fams for col, lab in ((2, "training"), (3, "per iteration")))
+        for fam in fams for col, lab in ((2, "training"), (3, "per iteration"), (7, "per evaluation (est.)")))
     gnuplot("""set terminal pngcairo size 900,600
 set output '%s/table1_scaling.png'
+set termoption noenhanced
 set logscale xy
 set grid
 set key left top
@@ -389,6 +410,7 @@ plot %s
     plots = ",\\\n  ".join("'%s/table1_%s.dat' u 1:6 w lp t '%s'" % (dat, fam, fam) for fam in fams)
     gnuplot("""set terminal pngcairo size 900,600
 set output '%s/table1_memory.png'
+set termoption noenhanced
 set logscale xy
 set grid
 set key left top
@@ -401,23 +423,25 @@ plot %s
     for kind, short in kinds:
         with open(os.path.join(dat, "se_%s.dat" % short), "w") as f:
             for r in sorted((r for r in se if r["kind"] == kind), key=lambda r: r["tets"]):
-                # A mirrored mesh's asymmetry is round-off; floor it so that it shows on a log axis.
-                f.write("%d %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1e-16),
-                                           max(r["geomean_l2_rel_named"], 1e-16)))
+                # A mirrored mesh's asymmetry is round-off (~1e-14): draw it at the bottom of the axis.
+                f.write("%d %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
+                                           max(r["geomean_l2_rel_named"], 1.2e-3)))
     gnuplot("""set terminal pngcairo size 1000,650
 set output '%s/speed_error.png'
+set termoption noenhanced
 set logscale xy
+set yrange [1e-3:0.2]
 set grid
 set key right top
 set format y '%%.0e'
 set xlabel 'static solve time: factorization + 1 solve (s); 1 s of dynamics ~ 100x'
 set ylabel 'asymmetry l2_rel'
-set title 'cuboid: asymmetry against simulation cost (mirrored mesh: round-off, floored at 1e-16)'
+set title 'cuboid: asymmetry against simulation cost (2 cores, loaded machine)'
 plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
      '%s/se_refined.dat' u 2:4 w lp pt 5 t 'refined, named loads (geomean)', \\
      '%s/se_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
      '%s/se_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
-     '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh, random'
+     '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
 """ % (out, dat, dat, dat, dat, dat))
 
     header = ["# Benchmark summary (%s mode)\n" % args.mode,

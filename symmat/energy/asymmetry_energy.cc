@@ -81,11 +81,13 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
 #pragma omp parallel
   {
     Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);
+    Eigen::Matrix<double, 12, 12> LU;
 #pragma omp for schedule(static)
     for (int e = 0; e < static_cast<int>(element_dofs_.size()); ++e) {
       GatherElement(Ut, element_dofs_[e], &Ue);
       GatherElement(Lt, element_dofs_[e], &Le);
-      const Eigen::Matrix<double, 12, 12> LU = Le.transpose() * Ue;
+      // 144 dot products over the N forces (contiguous): no GEMM blocking or temporaries.
+      LU.noalias() = Le.transpose().lazyProduct(Ue);
       (*gradient)[e] = scale * assembler_->element_stiffness(e).cwiseProduct(LU).sum();
     }
   }

@@ -12,25 +12,27 @@
 namespace symmat {
 namespace {
 
-// y = B^{1/2} A^{-1} B^{1/2} x: the shift-invert operator of A z = lambda B z for diagonal B,
-// whose largest eigenvalues are 1 / (the smallest lambda).
+// y = c B^{1/2} A^{-1} B^{1/2} x: the shift-invert operator of A z = lambda B z for diagonal B,
+// whose largest eigenvalues are c / (the smallest lambda). The unit-free scale c = tr(A) / tr(B)
+// keeps them far above Spectra's absolute convergence floor (eps^(2/3)) in any units.
 class ShiftInvertOperator {
  public:
   using Scalar = double;
-  ShiftInvertOperator(const SparseCholesky& cholesky, const Eigen::VectorXd& sqrt_b)
-      : cholesky_(cholesky), sqrt_b_(sqrt_b) {}
+  ShiftInvertOperator(const SparseCholesky& cholesky, const Eigen::VectorXd& sqrt_b, double c)
+      : cholesky_(cholesky), sqrt_b_(sqrt_b), c_(c) {}
   Eigen::Index rows() const { return sqrt_b_.size(); }
   Eigen::Index cols() const { return sqrt_b_.size(); }
   void perform_op(const double* x, double* y) const {
     Eigen::MatrixXd v = sqrt_b_.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x, rows()));
     std::string ignored;
     cholesky_.SolveInPlace(&v, &ignored);  // cannot fail after a successful Factorize()
-    Eigen::Map<Eigen::VectorXd>(y, rows()) = sqrt_b_.cwiseProduct(v.col(0));
+    Eigen::Map<Eigen::VectorXd>(y, rows()) = c_ * sqrt_b_.cwiseProduct(v.col(0));
   }
 
  private:
   const SparseCholesky& cholesky_;
   const Eigen::VectorXd& sqrt_b_;
+  const double c_;
 };
 
 // The principal submatrix of a lower-triangular matrix on the index set `keep` (increasing).
@@ -101,7 +103,8 @@ bool ComputeTrainingForces(const StiffnessAssembler& assembler,
   Eigen::VectorXd b(n);
   for (int i = 0; i < n; ++i) b[i] = dof_volumes[keep[i]];
   const Eigen::VectorXd sqrt_b = b.cwiseSqrt();
-  ShiftInvertOperator op(cholesky, sqrt_b);
+  const double c = A.diagonal().sum() / b.sum();
+  ShiftInvertOperator op(cholesky, sqrt_b, c);
   const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
   Spectra::SymEigsSolver<ShiftInvertOperator> eigs(op, nev, ncv);
   eigs.init();
@@ -114,8 +117,8 @@ bool ComputeTrainingForces(const StiffnessAssembler& assembler,
   const Eigen::VectorXd mu = eigs.eigenvalues();
   const Eigen::MatrixXd Y = eigs.eigenvectors();
   forces->num_dofs = n;
-  forces->eigenvalues = mu.cwiseInverse();
-  forces->weights = mu;
+  forces->eigenvalues = c * mu.cwiseInverse();
+  forces->weights = mu / c;
   forces->F = Eigen::MatrixXd::Zero(n_free, nev);
   forces->max_kernel_residual = 0;
   const Eigen::VectorXd sqrt_w = row_weights.cwiseSqrt();

@@ -98,6 +98,7 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
         summary.objective_history.push_back(fy);
         best_f = previous_f = fy;
         best_x = previous_x = xs;
+        if (options.max_iterations <= 0) return finish(true, "reached the iteration limit");
       }
       continue;
     }

@@ -207,6 +207,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   } else {
     BoundedLbfgsOptions lbfgs;
     lbfgs.max_iterations = options.max_iterations;
+    lbfgs.memory = options.lbfgs_memory;
     lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
     if (options.precondition) {
       Eigen::VectorXd diagonal;

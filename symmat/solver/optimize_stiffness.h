@@ -45,6 +45,7 @@ struct StiffnessOptimizationOptions {
   StiffnessSolver solver = StiffnessSolver::kLbfgsb;
   int max_iterations = 500;
   double tolerance = 1e-7;  // on the objective change, the step and the projected gradient
+  int lbfgs_memory = 10;     // L-BFGS correction pairs
   bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)
   int preconditioner_probes = 16;
   // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4),

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -148,7 +149,9 @@ class CliTest : public ::testing::Test {
     SCOPED_TRACE(binary.substr(binary.rfind('/') + 1) + " " + args);
     EXPECT_FALSE(r.signaled) << "crashed:\n" << r.output;
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    std::string lower = r.output;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    EXPECT_NE(lower.find("error"), std::string::npos) << r.output;
     for (const std::string& text : expected) {
       EXPECT_NE(r.output.find(text), std::string::npos) << "message lacks '" << text << "':\n" << r.output;
     }
@@ -260,10 +263,19 @@ TEST_F(CliTest, AFixedRegionThatCatchesNoNodeOrIsNotSymmetricIsRejected) {
   ExpectFailure(kEval, Cuboid() + " --fix=sphere:0,0,0:-1", {"--fix", "sphere:0,0,0:-1"});
 }
 
+TEST_F(CliTest, FixedNodesThatLeaveARotationFreeAreRejectedAsASingularStiffness) {
+  // The box's plane x = 0 holds 4 nodes; this box catches the two with z = 0.25, on one line.
+  WriteFile(Path("box.mesh"), BoxMedit());
+  ExpectFailure(kEval, "--mesh=" + Quote(Path("box.mesh")) +
+                           " --symmetry=reflection:0,0,0:1,0,0 --fix=box:-0.01,-0.3,0.2,0.01,0.3,0.3",
+                {"singular", "one line"});
+}
+
 TEST_F(CliTest, AMeshFarFromSymmetricUnderTheGivenGroupIsRejected) {
   ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0.5,0,0:1,0,0 --fix=slab:0.5,0,0:1,0,0:0.3",
                 {"far from symmetric"});
-  ExpectFailure(kOptimize, Cuboid() + " --symmetry=cyclic:0,0,0:1,0,0:4 --fix=cylinder:0,0,0:1,0,0:0.1" + kQuick,
+  // The cuboid's cross-section in x, y is 4 x 1: not 4-fold symmetric about z.
+  ExpectFailure(kOptimize, Cuboid() + " --symmetry=cyclic:0,0,0:0,0,1:4 --fix=cylinder:0,0,0:0,0,1:0.3" + kQuick,
                 {"far from symmetric"});
 }
 
@@ -306,7 +318,8 @@ TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
 TEST_F(CliTest, MoreTrainingForcesThanTheKernelAllowsAreRejected) {
   ExpectFailure(kOptimize, Cuboid() + " --num_forces=1000000 --num_probe_loads=0 --num_held_out=0 --progress=false",
                 {"training forces"});
-  ExpectFailure(kOptimize, Cuboid() + " --num_forces=0" + kQuick, {"--num_forces"});
+  ExpectFailure(kOptimize, Cuboid() + " --num_forces=0 --num_probe_loads=0 --num_held_out=0 --progress=false",
+                {"--num_forces"});
 }
 
 // --- Outputs that cannot be written, and materials that do not fit. -----------------------------

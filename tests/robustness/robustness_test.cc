@@ -355,6 +355,21 @@ TEST(HardSupports, ThreeFixedNodesGiveAFiniteAnswerThatBalancesTheLoad) {
   OptimizeAndCheck(scene, FewIterations(5));
 }
 
+TEST(HardSupports, ANodeThatNoTetUsesStaysAtRestAndDoesNotMakeKSingular) {
+  TetMesh mesh = testing::MirroredHalfBox(4, 2, 2, 0.02);
+  mesh.V.conservativeResize(mesh.num_nodes() + 1, 3);
+  mesh.V.row(mesh.num_nodes() - 1) << 0.5, 0.1, 0.05;  // inside the box, in no tet's node list
+  const Scene scene(std::move(mesh), "reflection:0,0,0:1,0,0", "slab:0,0,0:1,0,0:0.3");
+  ASSERT_TRUE(scene.setup) << scene.error;
+  const Eigen::MatrixXd loads = Loads(scene, {"gravity", "random:1"});
+  Eigen::MatrixXd U;
+  std::string error;
+  ASSERT_TRUE(scene.setup->Solve(Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &U, &error)) << error;
+  EXPECT_TRUE(U.allFinite());
+  EXPECT_EQ(U.row(3 * (scene.mesh.num_nodes() - 1)).norm(), 0.0);
+  OptimizeAndCheck(scene, FewIterations(3));
+}
+
 TEST(HardSupports, FixingOnlyNodesOnALineIsRejectedAsASingularStiffness) {
   // Fixing the nodes on one line leaves the rotation about that line free: K is singular. It must
   // be reported when the setup is built, not show up as a huge or garbage displacement.
@@ -416,15 +431,7 @@ TEST(Units, AsymmetryAndOptimizedScalesDoNotDependOnTheUnitsOfLengthOrModulus) {
   ExpectUnitInvariance({{1e-3, 1.0}, {1e3, 1.0}, {1e3, 1e6}});
 }
 
-// DISABLED: fails. Lengths x 1e-3 together with E x 1e6 (the training eigenvalues lambda ~ 1e15)
-// give different training modes (lambda_1 off by 10%, kernel residual doubled) and so a different
-// s (|ds|_inf = 0.085 after 6 iterations). Cause: symmat/energy/training_forces.cc runs Spectra's
-// SymEigsSolver on the shift-invert operator B^{1/2} A^{-1} B^{1/2}, whose eigenvalues are
-// 1/lambda ~ 1e-15 here, and Spectra's convergence test is tol * max(eps^(2/3), |theta|) with an
-// absolute floor eps^(2/3) = 3.7e-11, so Ritz values far below that floor are accepted before
-// they have converged. Suggested fix: make the operator unit-free, e.g. multiply it by
-// c = tr(A) / tr(B) (so its eigenvalues are O(1)) and divide the computed eigenvalues by c.
-TEST(Units, DISABLED_SmallLengthsWithALargeModulusGiveTheSameTrainingForcesAndScales) {
+TEST(Units, SmallLengthsWithALargeModulusGiveTheSameTrainingForcesAndScales) {
   ExpectUnitInvariance({{1e-3, 1e6}});
 }
 

@@ -299,6 +299,20 @@ TEST(MinimizeWithBounds, AStartOutsideTheBoxIsProjectedOntoIt) {
   EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-4) << x.transpose();
 }
 
+TEST(MinimizeWithBounds, AZeroIterationLimitEvaluatesTheStartAndReturnsIt) {
+  const Rosenbrock f;
+  Eigen::VectorXd x(2);
+  x << -1.2, 1;
+  BoundedLbfgsOptions options = Tight();
+  options.max_iterations = 0;
+  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  EXPECT_TRUE(summary.success) << summary.message;
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.evaluations, 1);
+  EXPECT_EQ(x, Eigen::Vector2d(-1.2, 1));
+  EXPECT_EQ(summary.final_objective, summary.initial_objective);
+}
+
 TEST(ProjectedGradientNorm, ClipsTheStepToTheBoxAndCountsActiveBounds) {
   const Eigen::Vector3d x(0, 0.5, 1), lower(0, 0, 0), upper(1, 1, 1);
   int active = 0;
