@@ -46,7 +46,7 @@ GMSH=${GMSH:-gmsh}
 FAMILIES=${BENCH_FAMILIES:-cuboid cross fan}
 STEPS=" ${BENCH_STEPS:-micro table1 mirror ratio analyze} "
 step() { [[ $STEPS == *" $1 "* ]]; }
-mkdir -p "$WORK/series" "$WORK/scenes" "$WORK/reports" "$OUT"
+mkdir -p "$WORK/series" "$WORK/mirror" "$WORK/scenes" "$WORK/reports" "$OUT"
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
 
 # 1. Build.
@@ -84,13 +84,13 @@ if [[ $QUICK == 1 ]]; then
   MIRROR_H="0.196"
 else
   for family in $FAMILIES; do
-    if ! ls "$WORK/series/${family}"_h*.msh >/dev/null 2>&1 || [[ $(ls "$WORK/series/${family}"_h*.msh | wc -l) -lt 6 ]]; then
+    if ! ls "$WORK/series/${family}"_h[0-9]*.msh >/dev/null 2>&1 || [[ $(ls "$WORK/series/${family}"_h[0-9]*.msh | wc -l) -lt 6 ]]; then
       log "meshing the $family series"
       GMSH=$GMSH "$ROOT/scripts/generate_scenes.sh" --series "$family" "$WORK/series" >>"$WORK/series.log"
     fi
     template="$ROOT/scenes/${family}_2k.json"; [[ $family == cuboid ]] && template="$ROOT/scenes/cuboid_1k.json"
     # coarse to fine: by the h in the name, decreasing
-    for msh in $(ls "$WORK/series/${family}"_h*.msh | awk -F_h '{print $NF, $0}' | sort -g -r | cut -d' ' -f2); do
+    for msh in $(ls "$WORK/series/${family}"_h[0-9]*.msh | awk -F_h '{print $NF, $0}' | sort -g -r | cut -d' ' -f2); do
       name=$(basename "$msh" .msh)
       echo "$family $(make_scene "$template" "$msh" "$name")" >>"$SCENES_TXT"
     done
@@ -100,7 +100,7 @@ fi
 # Exactly symmetric references: half cuboid meshed by gmsh, reflected about x = 0.
 MIRRORS=()
 for h in $MIRROR_H; do
-  half="$WORK/series/cuboid_half_h$h.msh"; whole="$WORK/series/cuboid_mirror_h$h.mesh"
+  half="$WORK/mirror/cuboid_half_h$h.msh"; whole="$WORK/mirror/cuboid_mirror_h$h.mesh"
   if [[ ! -f $whole ]]; then
     "$GMSH" -3 -nt 1 -setnumber h "$h" "$ROOT/benchmarks/scenes/cuboid_half.geo" -o "$half" >"$WORK/gmsh_half.log" 2>&1
     "$PY" "$ROOT/benchmarks/scripts/mirror_mesh.py" "$half" "$whole" >&2

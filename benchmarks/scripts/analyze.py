@@ -232,14 +232,16 @@ def main():
         conv = [r for r in table if r["family"] == "cuboid" and r["capped"] == "no"]
         if conv and r12["capped"] == "yes":
             iters = max(r["iterations"] for r in conv)
-            md.append("  Run to convergence with %d iterations (the most a converged run of the series needed), "
-                      "the optimization would take about %.0f s." % (iters, r12["s_per_iteration"] * iters))
+            md.append("  Run to convergence with %d iterations (the most a converged run of the series needed, "
+                      "about one evaluation each), the optimization would take about %.0f s (s/eval x iterations)." % (
+                          iters, r12["s_per_eval_est"] * iters))
     for fam in ("cuboid", "cross", "fan"):
         r100 = nearest(fam, 100000)
         if r100 and r100["tets"] > 50000:
             conv = [r for r in table if r["family"] == fam and r["capped"] == "no"]
             iters = max(r["iterations"] for r in conv) if conv else 500
-            est = r100["wall_s"] - r100["optimization_s"] + r100["s_per_iteration"] * iters
+            # converged runs take about one evaluation per iteration (evaluations / iterations ~ 1.02)
+            est = r100["wall_s"] - r100["optimization_s"] + r100["s_per_eval_est"] * (iters + 2)
             md.append("- About 100k tets (%s, %d tets): %d capped iterations took wall %.1f s, peak RSS %.0f MB "
                       "(target 4 GB: %s). End to end with %d iterations (the most any converged run of this "
                       "series needed) extrapolates to %.0f s (target <= 180 s: %s)." % (
