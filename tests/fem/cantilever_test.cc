@@ -7,7 +7,7 @@
 #include "symmat/fem/nodal_weights.h"
 #include "symmat/fem/sparse_cholesky.h"
 #include "symmat/fem/stiffness_assembler.h"
-#include "tests/fem/boundary_triangles.h"
+#include "symmat/mesh/boundary_surface.h"
 #include "tests/support/test_meshes.h"
 
 namespace symmat {
@@ -31,7 +31,7 @@ TEST(Cantilever, TipDeflectionMatchesTimoshenkoBeamTheoryWithinFivePercent) {
   ASSERT_TRUE(SelectFixedNodes(mesh, tip, &on_tip, &error)) << error;
 
   // Nodal areas of the tip face only.
-  const Eigen::MatrixX3i boundary = testing::BoundaryTriangles(mesh);
+  const Eigen::MatrixX3i boundary = ExtractBoundarySurface(mesh).F;
   std::vector<Eigen::Vector3i> tip_triangles;
   for (int f = 0; f < boundary.rows(); ++f) {
     if (on_tip[boundary(f, 0)] && on_tip[boundary(f, 1)] && on_tip[boundary(f, 2)]) {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/fem/boundary_triangles.h"
+#include "symmat/mesh/boundary_surface.h"
 #include "tests/support/test_meshes.h"
 
 namespace symmat {
@@ -30,7 +30,7 @@ TEST(NodalWeights, LumpedMassIsDensityTimesNodalVolume) {
 
 TEST(NodalWeights, BoundaryAreasSumToTheSurfaceAreaOfABoxAndVanishInside) {
   const TetMesh mesh = testing::MakeBoxMesh({0, 0, 0}, {3, 1, 2}, 6, 2, 4);
-  const Eigen::MatrixX3i F = testing::BoundaryTriangles(mesh);
+  const Eigen::MatrixX3i F = ExtractBoundarySurface(mesh).F;
   EXPECT_EQ(F.rows(), 2 * 2 * (6 * 2 + 2 * 4 + 6 * 4));
   const Eigen::VectorXd areas = BoundaryNodeAreas(mesh, F);
   const double surface = 2.0 * (3 * 1 + 1 * 2 + 3 * 2);
