@@ -67,5 +67,12 @@ double PeakRssMb() {
   return usage.ru_maxrss / 1024.0;  // ru_maxrss is in kB on Linux
 }
 
+std::string SceneName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.rfind(".json");
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
 }  // namespace bench
 }  // namespace symmat

@@ -51,6 +51,9 @@ std::vector<std::string> ScenePaths(const char* variable, const std::vector<std:
 // Peak resident set size of this process so far, in MB (getrusage).
 double PeakRssMb();
 
+// The file name of a scene path without its folder and .json extension, for benchmark names.
+std::string SceneName(const std::string& path);
+
 }  // namespace bench
 }  // namespace symmat
 

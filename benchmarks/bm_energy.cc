@@ -176,13 +176,6 @@ void BM_TrainingForces(benchmark::State& state, const std::string& path) {
   state.counters["kernel_dofs"] = forces.num_dofs;
 }
 
-std::string SceneName(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.rfind(".json");
-  return dot == std::string::npos ? name : name.substr(0, dot);
-}
-
 }  // namespace
 }  // namespace symmat
 
@@ -200,7 +193,7 @@ int main(int argc, char** argv) {
                                                     {"BM_TrainingForces", BM_TrainingForces}};
   for (const auto& kernel : kernels) {
     for (const std::string& path : paths) {
-      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(), kernel.second, path)
+      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + bench::SceneName(path)).c_str(), kernel.second, path)
           ->Unit(benchmark::kMillisecond);
     }
   }

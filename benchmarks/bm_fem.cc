@@ -91,13 +91,6 @@ void BM_Solve1(benchmark::State& state, const std::string& path) { BlockSolve(st
 void BM_BlockSolve40(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 40); }
 void BM_BlockSolve70(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 70); }
 
-std::string SceneName(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.rfind(".json");
-  return dot == std::string::npos ? name : name.substr(0, dot);
-}
-
 }  // namespace
 }  // namespace symmat
 
@@ -114,7 +107,7 @@ int main(int argc, char** argv) {
       {"BM_BlockSolve70", BM_BlockSolve70}};
   for (const auto& kernel : kernels) {
     for (const std::string& path : paths) {
-      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(), kernel.second, path)
+      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + bench::SceneName(path)).c_str(), kernel.second, path)
           ->Unit(benchmark::kMillisecond);
     }
   }
