@@ -23,6 +23,7 @@
 #include <string>
 
 #include "benchmarks/bench_scene.h"
+#include "benchmarks/run_scene_benchmarks.h"
 #include "symmat/energy/asymmetry_energy.h"
 #include "symmat/energy/training_forces.h"
 
@@ -182,24 +183,9 @@ void BM_TrainingForces(benchmark::State& state, const std::string& path) {
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
   using namespace symmat;
-  const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
-  const std::vector<std::string> paths = bench::ScenePaths(
-      "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
-  using Kernel = void (*)(benchmark::State&, const std::string&);
-  const std::pair<const char*, Kernel> kernels[] = {{"BM_EnergyValue", BM_EnergyValue},
+  return bench::RunSceneBenchmarks(argc, argv, {{"BM_EnergyValue", BM_EnergyValue},
                                                     {"BM_EnergyValueAndGradient", BM_EnergyValueAndGradient},
                                                     {"BM_Gather", BM_Gather},
                                                     {"BM_Locate", BM_Locate},
-                                                    {"BM_TrainingForces", BM_TrainingForces}};
-  for (const auto& kernel : kernels) {
-    for (const std::string& path : paths) {
-      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + bench::SceneName(path)).c_str(), kernel.second, path)
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+                                                    {"BM_TrainingForces", BM_TrainingForces}});
 }

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "benchmarks/bench_scene.h"
+#include "benchmarks/run_scene_benchmarks.h"
 #include "symmat/fem/sparse_cholesky.h"
 
 namespace symmat {
@@ -97,23 +98,8 @@ void BM_BlockSolve70(benchmark::State& state, const std::string& path) { BlockSo
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
   using namespace symmat;
-  const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
-  const std::vector<std::string> paths = bench::ScenePaths(
-      "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
-  using Kernel = void (*)(benchmark::State&, const std::string&);
-  const std::pair<const char*, Kernel> kernels[] = {
+  return bench::RunSceneBenchmarks(argc, argv, {
       {"BM_Assemble", BM_Assemble},         {"BM_NumericFactorization", BM_NumericFactorization},
       {"BM_Solve1", BM_Solve1},             {"BM_BlockSolve40", BM_BlockSolve40},
-      {"BM_BlockSolve70", BM_BlockSolve70}};
-  for (const auto& kernel : kernels) {
-    for (const std::string& path : paths) {
-      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + bench::SceneName(path)).c_str(), kernel.second, path)
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+      {"BM_BlockSolve70", BM_BlockSolve70}});
 }
