@@ -30,6 +30,7 @@
 #include "symmat/energy/asymmetry_energy.h"
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
+#include "symmat/fem/blas_threads.h"
 #include "symmat/fem/sparse_cholesky.h"
 #include "symmat/solver/bounded_lbfgs.h"
 
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   gflags::SetUsageMessage("Usage: bm_iteration_ratio --scene=FILE.json [--repetitions=5] [--lbfgs_iterations=10] [--solve_only]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
+  SetBlasThreads(1);  // as the symmat binaries do (--blas_threads)
   if (FLAGS_scene.empty() || FLAGS_repetitions < 1 || FLAGS_lbfgs_iterations < 1) {
     std::fprintf(stderr, "%s\n", gflags::ProgramUsage());
     return 1;

@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "benchmarks/bench_scene.h"
+#include "symmat/fem/blas_threads.h"
 
 namespace symmat {
 namespace bench {
@@ -18,6 +19,7 @@ using SceneKernel = void (*)(benchmark::State&, const std::string&);
 
 inline int RunSceneBenchmarks(int argc, char** argv,
                               const std::vector<std::pair<const char*, SceneKernel>>& kernels) {
+  SetBlasThreads(1);  // as the symmat binaries do (--blas_threads)
   const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
   const std::vector<std::string> paths = ScenePaths(
       "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});

@@ -7,7 +7,7 @@ target_include_directories(symmat PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_options(symmat PRIVATE -Wall -Wextra)
 target_link_libraries(symmat
-  PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
+  PUBLIC symmat_third_party::blas_first Eigen3::Eigen Ceres::ceres glog::glog
   PRIVATE symmat_third_party::cholmod symmat_third_party::lbfgsb OpenMP::OpenMP_CXX
           nlohmann_json::nlohmann_json Spectra::Spectra)
 
@@ -28,4 +28,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/symmatConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/symmatConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/symmatConfig.cmake ${PROJECT_BINARY_DIR}/symmatConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/symmat)
+# The imported targets of the system packages, which the static library's link interface names.
+install(FILES ${PROJECT_SOURCE_DIR}/third_party/dependencies.cmake RENAME symmatDependencies.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/symmat)

@@ -16,7 +16,7 @@ function(symmat_add_test name)
 endfunction()
 
 add_subdirectory(support)
-foreach(module mesh io fem symmetry energy solver scene dynamics examples robustness cli)
+foreach(module mesh io fem symmetry energy solver scene dynamics examples robustness cli install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "symmat/fem/blas_threads.h"
 #include "symmat/io/read_mesh.h"
 #include "symmat/io/read_vtu.h"
 #include "symmat/io/write_vtu.h"
@@ -35,6 +36,9 @@ DEFINE_string(material, "", ".vtu with cell data stiffness_scale (and optional p
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
 DEFINE_string(report, "", "Output report .json.");
 DEFINE_string(vtu_encoding, "base64", "Output .vtu encoding: base64 or ascii.");
+DEFINE_int32(blas_threads, 1,
+             "Threads of the BLAS behind the sparse Cholesky (OpenBLAS only; 1 is the measured best on "
+             "small machines, see BUILD_NOTES.md).");
 
 namespace symmat {
 namespace cli {
@@ -131,6 +135,11 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
       !ParseEncoding(FLAGS_vtu_encoding, &encoding, error)) {
     return false;
   }
+  if (FLAGS_blas_threads < 1) {
+    *error = "--blas_threads: must be at least 1, got " + std::to_string(FLAGS_blas_threads);
+    return false;
+  }
+  SetBlasThreads(FLAGS_blas_threads);
   const bool scene_given = FlagSet("scene") || !(FlagSet("mesh") && FlagSet("symmetry") && FlagSet("fix"));
   if (scene_given && !ReadSceneConfig(FLAGS_scene, &config, error)) {
     *error = "--scene: " + *error;

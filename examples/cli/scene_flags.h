@@ -31,6 +31,7 @@ DECLARE_string(material);
 DECLARE_string(output);
 DECLARE_string(report);
 DECLARE_string(vtu_encoding);
+DECLARE_int32(blas_threads);
 
 namespace symmat {
 namespace cli {

@@ -1,6 +1,7 @@
 # Sources of symmat/fem: element geometry and stiffness, dof numbering, assembly, nodal weights,
 # Dirichlet regions and the CHOLMOD wrapper.
 target_sources(symmat PRIVATE
+  blas_threads.cc
   dof_map.cc
   element_stiffness.cc
   fixed_regions.cc

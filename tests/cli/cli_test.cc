@@ -307,6 +307,7 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kEval, Cuboid() + " --load=no_such_load", {"--load", "no_such_load"});
   ExpectFailure(kEval, Cuboid() + " --vtu_encoding=zip", {"--vtu_encoding", "zip"});
   ExpectFailure(kOptimize, Cuboid() + " --vtu_encoding=zip" + kQuick, {"--vtu_encoding", "zip"});
+  ExpectFailure(kEval, Cuboid() + " --blas_threads=0", {"--blas_threads"});
 }
 
 TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {

@@ -1,4 +1,5 @@
 symmat_add_test(test_fem
+  blas_threads_test.cc
   cantilever_test.cc
   dof_map_test.cc
   element_stiffness_test.cc

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(symmat_consumer CXX)
+find_package(symmat REQUIRED)
+add_executable(consumer main.cc)
+target_link_libraries(consumer PRIVATE symmat::symmat)
