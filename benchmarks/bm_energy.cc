@@ -2,9 +2,10 @@
 //
 //   BM_EnergyValue             AsymmetryEnergy::Evaluate without gradient: assembly, numeric
 //                              factorization, one block solve with the N training forces, S U.
-//   BM_EnergyValueAndGradient  the same plus the adjoint block solve and the O(N |E| 144) gather;
+//   BM_EnergyValueAndGradient  the same plus the adjoint block solve and the O(N |E|) gather;
 //                              gather + adjoint = the difference of the two.
-//   BM_Gather                  the gradient gather alone (a copy of Evaluate's loop).
+//   BM_Gather                  the gradient gather alone (AdjointGather, closed form).
+//   BM_GatherMatrixForm        the same sums through the 12x12 element matrices, for the ratio.
 //   BM_Locate                  PointLocator::Locate on 10,000 random points of the bounding box
 //                              enlarged by 10% (inside and outside points), time per batch.
 //   BM_TrainingForces          ComputeTrainingForces (40 modes, shift-invert Lanczos).
@@ -24,6 +25,7 @@
 
 #include "benchmarks/bench_scene.h"
 #include "benchmarks/run_scene_benchmarks.h"
+#include "symmat/energy/adjoint_gather.h"
 #include "symmat/energy/asymmetry_energy.h"
 #include "symmat/energy/training_forces.h"
 
@@ -95,10 +97,24 @@ void BM_EnergyValueAndGradient(benchmark::State& state, const std::string& path)
 }
 
 // The gradient gather alone, on random U and Lambda of the training set's shape (num_free by N):
-// a copy of the loop in AsymmetryEnergy::Evaluate (transposes, per-element dynamic 12 x N blocks,
-// Lambda_e^T U_e as a dynamic-size product), so that its share of an evaluation is measured, not
-// inferred.
+// the transposes and AdjointGather::Gather, as AsymmetryEnergy::Evaluate runs them.
 void BM_Gather(benchmark::State& state, const std::string& path) {
+  Problem& problem = GetProblem(path, true);
+  const StiffnessAssembler& assembler = problem.scene->setup->assembler();
+  const AdjointGather gather(problem.scene->mesh, assembler);
+  const Eigen::MatrixXd U = Eigen::MatrixXd::Random(assembler.num_free(), problem.F.cols());
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Random(assembler.num_free(), problem.F.cols());
+  Eigen::VectorXd gradient;
+  for (auto _ : state) {
+    gather.Gather(U.transpose(), L.transpose(), &gradient);
+    benchmark::DoNotOptimize(gradient.data());
+  }
+  SetCounters(state, problem);
+}
+
+// The same sums through the 12 x 12 element matrices, sum(K_e .* (Lambda_e^T U_e)): the form the
+// closed-form gather replaced, kept to measure the ratio side by side.
+void BM_GatherMatrixForm(benchmark::State& state, const std::string& path) {
   Problem& problem = GetProblem(path, true);
   const StiffnessAssembler& assembler = problem.scene->setup->assembler();
   const TetMesh& mesh = problem.scene->mesh;
@@ -115,6 +131,7 @@ void BM_Gather(benchmark::State& state, const std::string& path) {
 #pragma omp parallel
     {
       Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);
+      Eigen::Matrix<double, 12, 12> LU;
 #pragma omp for schedule(static)
       for (int e = 0; e < mesh.num_tets(); ++e) {
         for (int a = 0; a < 12; ++a) {
@@ -127,7 +144,7 @@ void BM_Gather(benchmark::State& state, const std::string& path) {
             Le.col(a).setZero();
           }
         }
-        const Eigen::Matrix<double, 12, 12> LU = Le.transpose() * Ue;
+        LU.noalias() = Le.transpose().lazyProduct(Ue);
         gradient[e] = assembler.element_stiffness(e).cwiseProduct(LU).sum();
       }
     }
@@ -186,6 +203,7 @@ int main(int argc, char** argv) {
   return bench::RunSceneBenchmarks(argc, argv, {{"BM_EnergyValue", BM_EnergyValue},
                                                     {"BM_EnergyValueAndGradient", BM_EnergyValueAndGradient},
                                                     {"BM_Gather", BM_Gather},
+                                                    {"BM_GatherMatrixForm", BM_GatherMatrixForm},
                                                     {"BM_Locate", BM_Locate},
                                                     {"BM_TrainingForces", BM_TrainingForces}});
 }

@@ -73,7 +73,10 @@ struct Variant {
 };
 
 struct RunSummary {
-  double mean_l2_rel = 0;
+  double mean_l2_rel = 0;  // the mean over frames of each frame's l2_rel
+  // sqrt(sum_t A(u_t) / sum_t |u_t|^2): asymmetry relative to the motion over the whole run,
+  // which frames where u passes through zero cannot dominate.
+  double run_l2_rel = 0;
   PhaseSpread phase;
 };
 
@@ -92,13 +95,15 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
   marker_csv += "\n";
   std::vector<Eigen::VectorXd> displacements;
   std::vector<std::pair<double, std::string>> frames;
-  double l2_sum = 0;
+  double l2_sum = 0, asymmetry_sum = 0, magnitude_sum = 0;
   for (int step = 0; step < steps; ++step) {
     if (!euler.Step(ScenarioLoadFactor(scenario, step, options.time_step) * load, error)) return false;
     const Eigen::VectorXd u = euler.displacement();
     displacements.push_back(u);
     const AsymmetryMetrics m = MeasureAsymmetry(setup.boundary_operator(), u);
     l2_sum += m.l2_rel;
+    asymmetry_sum += m.asymmetry;
+    magnitude_sum += m.magnitude;
     char line[256];
     std::snprintf(line, sizeof(line), "%.6g,%.8g,%.8g,%.8g,%.8g\n", euler.time(), m.l2_rel, m.mean_rel,
                   m.max_displacement, euler.Energy());
@@ -124,14 +129,16 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
     }
   }
   summary->mean_l2_rel = steps > 0 ? l2_sum / steps : 0;
+  summary->run_l2_rel = magnitude_sum > 0 ? std::sqrt(asymmetry_sum / magnitude_sum) : 0;
   summary->phase = MarkerPhaseSpread(PulledBackTrajectories(markers, displacements), options.time_step);
   if (!WriteFileAtomically(prefix + ".csv", csv, error) ||
       !WriteFileAtomically(prefix + "_markers.csv", marker_csv, error)) {
     return false;
   }
   if (!frames.empty() && !WritePvd(prefix + ".pvd", frames, error)) return false;
-  std::printf("%-15s time-averaged l2_rel %.4e   marker phase spread %.4f rad at %.3f Hz, amplitude spread %.4f"
-              "   (%s.csv)\n", variant.name.c_str(), summary->mean_l2_rel, summary->phase.spread,
+  std::printf("%-15s time-averaged l2_rel %.4e   run l2_rel %.4e   marker phase spread %.4f rad at %.3f Hz, "
+              "amplitude spread %.4f   (%s.csv)\n", variant.name.c_str(), summary->mean_l2_rel, summary->run_l2_rel,
+              summary->phase.spread,
               summary->phase.frequency, summary->phase.amplitude_spread, prefix.c_str());
   return true;
 }
@@ -208,9 +215,9 @@ int main(int argc, char** argv) {
     if (!Simulate(scene, variants[v], scenario, options, load, markers, &summaries[v], &error)) return Fail(error);
   }
   for (size_t v = 1; v < variants.size(); ++v) {
-    std::printf("%s vs unoptimized: time-averaged l2_rel %.2fx smaller, phase spread %.4f -> %.4f rad\n",
-                variants[v].name.c_str(), summaries[0].mean_l2_rel / summaries[v].mean_l2_rel,
-                summaries[0].phase.spread, summaries[v].phase.spread);
+    std::printf("%s vs unoptimized: time-averaged l2_rel %.2fx smaller, run l2_rel %.2fx smaller, phase spread "
+                "%.4f -> %.4f rad\n", variants[v].name.c_str(), summaries[0].mean_l2_rel / summaries[v].mean_l2_rel,
+                summaries[0].run_l2_rel / summaries[v].run_l2_rel, summaries[0].phase.spread, summaries[v].phase.spread);
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 # Sources of symmat/energy: training forces, the asymmetry energy with its adjoint gradient, the
 # regularizer, and their Ceres forms.
 target_sources(symmat PRIVATE
+  adjoint_gather.cc
   asymmetry_energy.cc
   asymmetry_residual.cc
   regularizer.cc

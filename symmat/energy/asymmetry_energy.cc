@@ -26,7 +26,7 @@ AsymmetryEnergy::AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* 
                                  const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
                                  const Eigen::VectorXd& weights)
     : assembler_(assembler), S_(S_free), St_(S_free.transpose()), row_weights_(row_weights),
-      F_(forces), weights_(weights) {
+      F_(forces), weights_(weights), gather_(mesh, *assembler) {
   const DofMap& dofs = assembler_->dofs();
   element_dofs_.resize(mesh.num_tets());
   for (int e = 0; e < mesh.num_tets(); ++e)
@@ -74,23 +74,9 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
   // Adjoints: K lambda_i = S^T W S u_i, weighted by w_i up front.
   Eigen::MatrixXd L;
   if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * weights_.asDiagonal()), &L, error)) return false;
-  gradient->resize(element_dofs_.size());
-  const double scale = -2.0 / reference_;
-  const Eigen::MatrixXd Ut = U_.transpose(), Lt = L.transpose();
-  // dF/ds_e = scale * sum_i lambda_{i,e}^T K_e u_{i,e} = scale * sum(K_e .* (Lambda_e^T U_e)).
-#pragma omp parallel
-  {
-    Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);
-    Eigen::Matrix<double, 12, 12> LU;
-#pragma omp for schedule(static)
-    for (int e = 0; e < static_cast<int>(element_dofs_.size()); ++e) {
-      GatherElement(Ut, element_dofs_[e], &Ue);
-      GatherElement(Lt, element_dofs_[e], &Le);
-      // 144 dot products over the N forces (contiguous): no GEMM blocking or temporaries.
-      LU.noalias() = Le.transpose().lazyProduct(Ue);
-      (*gradient)[e] = scale * assembler_->element_stiffness(e).cwiseProduct(LU).sum();
-    }
-  }
+  // dF/ds_e = -2 / F(1) sum_i lambda_{i,e}^T K_e u_{i,e} (the weights are in lambda).
+  gather_.Gather(U_.transpose(), L.transpose(), gradient);
+  *gradient *= -2.0 / reference_;
   return true;
 }
 

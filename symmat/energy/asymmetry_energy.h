@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "symmat/energy/adjoint_gather.h"
 #include "symmat/fem/sparse_cholesky.h"
 #include "symmat/fem/stiffness_assembler.h"
 
@@ -71,6 +72,7 @@ class AsymmetryEnergy {
   Eigen::MatrixXd F_;
   Eigen::VectorXd weights_;
   std::vector<std::array<int, 12>> element_dofs_;  // free index of each element dof, -1 if fixed
+  AdjointGather gather_;
   Eigen::SparseMatrix<double> K_;
   SparseCholesky cholesky_;
   Eigen::MatrixXd U_, SU_;

@@ -7,9 +7,7 @@
 #include "symmat/fem/tet_geometry.h"
 
 namespace symmat {
-namespace {
 
-// Lame parameters (lambda, mu) of (E, nu), after checking the admissible range.
 Eigen::Vector2d LameParameters(double youngs_modulus, double poisson_ratio) {
   CHECK_GT(youngs_modulus, 0.0);
   CHECK_GT(poisson_ratio, -1.0);
@@ -17,8 +15,6 @@ Eigen::Vector2d LameParameters(double youngs_modulus, double poisson_ratio) {
   const double E = youngs_modulus, nu = poisson_ratio;
   return Eigen::Vector2d(E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), E / (2.0 * (1.0 + nu)));
 }
-
-}  // namespace
 
 Eigen::Matrix<double, 6, 6> IsotropicElasticity(double youngs_modulus, double poisson_ratio) {
   const Eigen::Vector2d lame = LameParameters(youngs_modulus, poisson_ratio);

@@ -12,6 +12,10 @@
 
 namespace symmat {
 
+// The Lame parameters (lambda, mu) of Young's modulus E > 0 and Poisson ratio -1 < nu < 0.5
+// (CHECK-fails outside that range).
+Eigen::Vector2d LameParameters(double youngs_modulus, double poisson_ratio);
+
 // The 6x6 isotropic elasticity matrix C with sigma = C eps (Voigt order above). youngs_modulus
 // > 0 (stress units), -1 < poisson_ratio < 0.5.
 Eigen::Matrix<double, 6, 6> IsotropicElasticity(double youngs_modulus, double poisson_ratio);

@@ -34,7 +34,7 @@ const std::array<LocalEntry, 78>& LocalEntries() {
 
 StiffnessAssembler::StiffnessAssembler(const TetMesh& mesh, const DofMap& dofs,
                                        double youngs_modulus, double poisson_ratio)
-    : dofs_(dofs) {
+    : dofs_(dofs), youngs_modulus_(youngs_modulus), poisson_ratio_(poisson_ratio) {
   CHECK_EQ(dofs_.num_full(), 3 * mesh.num_nodes());
   const int num_tets = mesh.num_tets();
   element_stiffness_.resize(num_tets);

@@ -44,6 +44,8 @@ class StiffnessAssembler {
   const Eigen::Matrix<double, 12, 12>& element_stiffness(int e) const;
 
   int num_tets() const { return static_cast<int>(element_stiffness_.size()); }
+  double youngs_modulus() const { return youngs_modulus_; }
+  double poisson_ratio() const { return poisson_ratio_; }
   int num_free() const { return dofs_.num_free(); }
   const DofMap& dofs() const { return dofs_; }
   // nnz of the lower-triangular K.
@@ -57,6 +59,7 @@ class StiffnessAssembler {
   static constexpr int kLocalEntries = 78;
 
   DofMap dofs_;
+  double youngs_modulus_, poisson_ratio_;
   std::vector<Eigen::Matrix<double, 12, 12>> element_stiffness_;
   // Pattern of the lower-triangular K in compressed column form.
   std::vector<int> pattern_outer_;

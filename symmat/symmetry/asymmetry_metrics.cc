@@ -10,12 +10,11 @@ AsymmetryMetrics MeasureAsymmetry(const AsymmetryOperator& op, const Eigen::Vect
   AsymmetryMetrics m;
   const Eigen::VectorXd Su = op.S * u;
   for (int n = 0; 3 * n < u.size(); ++n) m.max_displacement = std::max(m.max_displacement, u.segment<3>(3 * n).norm());
-  const double asymmetry = (op.row_weights.array() * Su.array().square()).sum();
-  double magnitude = 0;
+  m.asymmetry = (op.row_weights.array() * Su.array().square()).sum();
   for (size_t i = 0; i < op.sample_nodes.size(); ++i) {
-    magnitude += op.sample_weights[i] * u.segment<3>(3 * op.sample_nodes[i]).squaredNorm();
+    m.magnitude += op.sample_weights[i] * u.segment<3>(3 * op.sample_nodes[i]).squaredNorm();
   }
-  m.l2_rel = magnitude > 0 ? std::sqrt(asymmetry / magnitude) : 0.0;
+  m.l2_rel = m.magnitude > 0 ? std::sqrt(m.asymmetry / m.magnitude) : 0.0;
   std::vector<double> eps(op.num_blocks());
   for (int b = 0; b < op.num_blocks(); ++b) {
     eps[b] = m.max_displacement > 0 ? Su.segment<3>(3 * b).norm() / m.max_displacement : 0.0;

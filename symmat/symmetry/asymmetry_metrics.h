@@ -20,6 +20,8 @@ struct AsymmetryMetrics {
   double l2_rel = 0;
   double max_rel = 0;           // largest eps / max_n |u_n|
   double max_displacement = 0;  // max_n |u_n|
+  double asymmetry = 0;         // A(u), the square of l2_rel's numerator
+  double magnitude = 0;         // sum_i w_i |u(x_i)|^2, the square of its denominator
   double histogram_max = 0;     // upper end of the last bin
   std::vector<int> histogram;
 };

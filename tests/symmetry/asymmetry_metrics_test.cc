@@ -41,6 +41,8 @@ TEST(MeasureAsymmetry, GivesTheHandComputedValuesOnATinyOperator) {
   EXPECT_DOUBLE_EQ(m.max_displacement, 2.0);
   EXPECT_DOUBLE_EQ(m.mean_rel, (std::sqrt(5.0) / 2 + 0.5) / 3);
   EXPECT_DOUBLE_EQ(m.max_rel, std::sqrt(5.0) / 2);
+  EXPECT_DOUBLE_EQ(m.asymmetry, 7.0);
+  EXPECT_DOUBLE_EQ(m.magnitude, 6.0);
   EXPECT_DOUBLE_EQ(m.l2_rel, std::sqrt(7.0 / 6.0));
   EXPECT_DOUBLE_EQ(m.histogram_max, std::sqrt(5.0) / 2);
   // eps / max_rel = 1, 0.447, 0 over 4 bins: the last, the second and the first.
