@@ -31,6 +31,8 @@ DEFINE_string(solver, "lbfgsb",
               "Options are: lbfgsb (bounded L-BFGS-B with a diagonal preconditioner, any size), "
               "trust_region (Ceres Levenberg-Marquardt with bounds, small scenes).");
 DEFINE_int32(max_iterations, 500, "Iteration limit.");
+DEFINE_double(time_limit, 0, "Wall-clock budget of the optimization in seconds (0: none); the best s so far "
+              "is the result.");
 DEFINE_double(tolerance, 1e-7, "Tolerance on the objective change, the step and the projected gradient.");
 DEFINE_string(samples, "volume",
               "Training samples. Options are: volume (every node of the fundamental domain), "
@@ -76,6 +78,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->s_min = FLAGS_s_min;
   options->s_max = FLAGS_s_max;
   options->max_iterations = FLAGS_max_iterations;
+  options->max_seconds = FLAGS_time_limit;
   options->tolerance = FLAGS_tolerance;
   options->precondition = FLAGS_precondition;
   options->lbfgs_memory = FLAGS_lbfgs_memory;
@@ -84,6 +87,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
   if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
+  if (!(FLAGS_time_limit >= 0)) return *error = "--time_limit must be non-negative", false;
   if (!(FLAGS_s_min > 0) || !(FLAGS_s_min <= FLAGS_s_max)) {
     return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " + std::to_string(FLAGS_s_min) +
                     " and " + std::to_string(FLAGS_s_max) + ")", false;

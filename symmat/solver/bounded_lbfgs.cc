@@ -122,6 +122,10 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
       if (dx <= options.step_tolerance) return finish(true, "converged: step below tolerance");
       if (pg <= options.gradient_tolerance) return finish(true, "converged: projected gradient below tolerance");
       if (summary.iterations >= options.max_iterations) return finish(true, "reached the iteration limit");
+      if (options.max_seconds > 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= options.max_seconds) {
+        return finish(true, "reached the time limit");
+      }
       continue;
     }
     if (TaskIs(task, "CONV")) return finish(true, "converged: " + TaskText(task));

@@ -22,6 +22,8 @@ namespace symmat {
 
 struct BoundedLbfgsOptions {
   int max_iterations = 500;
+  // Wall-clock budget in seconds, checked after every iteration; 0: none.
+  double max_seconds = 0;
   double function_tolerance = 1e-7;  // relative change of the objective
   double step_tolerance = 1e-7;      // largest change of a variable
   double gradient_tolerance = 1e-7;  // infinity norm of the projected gradient

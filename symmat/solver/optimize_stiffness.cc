@@ -56,6 +56,7 @@ bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
   solver_options.linear_solver_type = ceres::CGNR;
   solver_options.preconditioner_type = ceres::JACOBI;
   solver_options.max_num_iterations = options.max_iterations;
+  if (options.max_seconds > 0) solver_options.max_solver_time_in_seconds = options.max_seconds;
   solver_options.function_tolerance = options.tolerance;
   solver_options.parameter_tolerance = options.tolerance;
   solver_options.gradient_tolerance = options.tolerance;
@@ -207,6 +208,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   } else {
     BoundedLbfgsOptions lbfgs;
     lbfgs.max_iterations = options.max_iterations;
+    lbfgs.max_seconds = options.max_seconds;
     lbfgs.memory = options.lbfgs_memory;
     lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
     if (options.precondition) {

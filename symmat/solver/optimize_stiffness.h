@@ -44,6 +44,9 @@ struct StiffnessOptimizationOptions {
   double s_max = 1.0;
   StiffnessSolver solver = StiffnessSolver::kLbfgsb;
   int max_iterations = 500;
+  // Wall-clock budget of the optimization (not the training) in seconds; 0: none. L-BFGS-B
+  // stops after the iteration that reaches it; the trust region checks it per iteration too.
+  double max_seconds = 0;
   double tolerance = 1e-7;  // on the objective change, the step and the projected gradient
   int lbfgs_memory = 10;     // L-BFGS correction pairs
   bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)

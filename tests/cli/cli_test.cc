@@ -308,6 +308,7 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kEval, Cuboid() + " --vtu_encoding=zip", {"--vtu_encoding", "zip"});
   ExpectFailure(kOptimize, Cuboid() + " --vtu_encoding=zip" + kQuick, {"--vtu_encoding", "zip"});
   ExpectFailure(kEval, Cuboid() + " --blas_threads=0", {"--blas_threads"});
+  ExpectFailure(kOptimize, Cuboid() + " --time_limit=-1" + kQuick, {"--time_limit"});
 }
 
 TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {

@@ -1,8 +1,10 @@
 #include "symmat/solver/bounded_lbfgs.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -220,6 +222,33 @@ TEST(MinimizeWithBounds, RespectsTheIterationLimit) {
   EXPECT_TRUE(summary.success);
   EXPECT_EQ(summary.iterations, 4);
   EXPECT_NE(summary.message.find("iteration limit"), std::string::npos) << summary.message;
+}
+
+// A function that takes 20 ms per evaluation, so a 50 ms budget ends the run after a few
+// iterations, long before Rosenbrock converges.
+class SlowRosenbrock : public Rosenbrock {
+ public:
+  bool Evaluate(const double* x, double* cost, double* gradient) const override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return Rosenbrock::Evaluate(x, cost, gradient);
+  }
+};
+
+TEST(MinimizeWithBounds, RespectsTheTimeLimitAndKeepsTheBestPoint) {
+  const SlowRosenbrock f;
+  Eigen::VectorXd x(2);
+  x << -1.2, 1;
+  BoundedLbfgsOptions options = Tight();
+  options.max_seconds = 0.05;
+  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  EXPECT_TRUE(summary.success);
+  EXPECT_NE(summary.message.find("time limit"), std::string::npos) << summary.message;
+  EXPECT_GE(summary.iterations, 1);
+  EXPECT_LT(summary.iterations, 10);
+  double value = 0;
+  ASSERT_TRUE(f.Rosenbrock::Evaluate(x.data(), &value, nullptr));
+  EXPECT_DOUBLE_EQ(value, summary.final_objective);
+  EXPECT_LT(value, summary.initial_objective);
 }
 
 TEST(MinimizeWithBounds, StopsOnANonFiniteValueOrGradientNamingTheIterationAndKeepsTheBestPoint) {
