@@ -10,7 +10,7 @@
 #   --out DIR      results folder (default benchmarks/results)
 # Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh), and to rerun a part:
 #   BENCH_FAMILIES   series to run (default "cuboid cross fan")
-#   BENCH_STEPS      steps to run (default "micro table1 mirror ratio analyze")
+#   BENCH_STEPS      steps to run (default "micro table1 mirror ratio budget analyze")
 #   BENCH_APPEND=1   keep the Table 1 runs already in WORK (a scene run again replaces its row)
 #   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and above BENCH_HUGE tets (20, 10)
 #   BENCH_HUGE       default 150000
@@ -21,7 +21,9 @@
 # meshes above 4k tets are capped at
 # --max_iterations=20, above 150k at 10) -> 5 static solve cost (bm_iteration_ratio
 # --solve_only) and asymmetry of the mirrored meshes (symmat_eval) -> 6 iteration / floor ratio
-# (bm_iteration_ratio) -> 7 benchmarks/scripts/analyze.py: CSVs, fits, gnuplot PNGs, summary.md.
+# (bm_iteration_ratio) -> 7 held-out asymmetry against an optimization time budget at about 12k
+# tets (--time_limit 5, 10, 20, 40 s and no limit) -> 8 benchmarks/scripts/analyze.py: CSVs, fits,
+# gnuplot PNGs, summary.md.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -44,7 +46,7 @@ done
 PY=/usr/bin/python3
 GMSH=${GMSH:-gmsh}
 FAMILIES=${BENCH_FAMILIES:-cuboid cross fan}
-STEPS=" ${BENCH_STEPS:-micro table1 mirror ratio analyze} "
+STEPS=" ${BENCH_STEPS:-micro table1 mirror ratio budget analyze} "
 step() { [[ $STEPS == *" $1 "* ]]; }
 mkdir -p "$WORK/series" "$WORK/mirror" "$WORK/scenes" "$WORK/reports" "$OUT"
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
@@ -174,7 +176,29 @@ step ratio && for scene in "${RATIO_SCENES[@]}"; do
   echo "$name" >>"$WORK/reports/ratio_runs.txt"
 done
 
-# 7. CSVs, fits, plots, summary.
+# 7. Held-out asymmetry against a time budget, on the series members of about 12k tets (the
+# issue's "12k tets in 10 s" target); "0" is no limit (500 iterations or the tolerance).
+step budget && : >"$WORK/reports/budget_runs.txt"
+if [[ $QUICK == 1 ]]; then BUDGET_SCENES=("$ROOT/scenes/cuboid_12k.json"); BUDGETS="5 10"
+else
+  BUDGET_SCENES=()
+  for n in cuboid_h0.119 cross_h0.116 fan_h0.0682; do
+    [[ -f $WORK/scenes/$n.json ]] && BUDGET_SCENES+=("$WORK/scenes/$n.json")
+  done
+  BUDGETS="5 10 20 40 0"
+fi
+step budget && for scene in "${BUDGET_SCENES[@]}"; do
+  name=$(basename "$scene" .json)
+  for limit in $BUDGETS; do
+    log "symmat_optimize $name --time_limit=$limit"
+    "$OPT" --scene="$scene" --progress=false --time_limit="$limit" --num_held_out=20 \
+      --report="$WORK/reports/$name.budget$limit.opt.json" >"$WORK/reports/$name.budget$limit.log" 2>&1 ||
+      log "symmat_optimize failed on $name (see $WORK/reports/$name.budget$limit.log)"
+    echo "$name $limit" >>"$WORK/reports/budget_runs.txt"
+  done
+done
+
+# 8. CSVs, fits, plots, summary.
 step analyze || exit 0
 log "analyzing"
 "$PY" "$ROOT/benchmarks/scripts/analyze.py" --work "$WORK" --out "$OUT" --mode "$([[ $QUICK == 1 ]] && echo quick || echo full)"

@@ -446,6 +446,61 @@ plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
      '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
 """ % (out, dat, dat, dat, dat, dat))
 
+    # ---- Held-out asymmetry against a time budget ------------------------------------------
+    budget_runs = os.path.join(rep, "budget_runs.txt")
+    if os.path.exists(budget_runs):
+        budget = []
+        for line in open(budget_runs):
+            name, limit = line.split()
+            path = os.path.join(rep, "%s.budget%s.opt.json" % (name, limit))
+            if not os.path.exists(path):
+                print("no report for %s budget %s" % (name, limit), file=sys.stderr)
+                continue
+            r = json.load(open(path))
+            named_b, rand_b = load_metrics(r["loads"], "before")
+            named_a, rand_a = load_metrics(r["loads"], "after")
+            ratios = [b / a for b, a in zip(rand_b, rand_a) if a > 0]
+            budget.append({"scene": name, "tets": r["scene"]["tets"], "time_limit_s": float(limit),
+                           "training_s": r["training_seconds"], "optimization_s": r["optimization_seconds"],
+                           "iterations": r["iterations"], "median_reduction_random": median(ratios),
+                           "worst_reduction_random": min(ratios),
+                           "named": " ".join("%s %.2fx" % (k, named_b[k] / named_a[k]) for k in sorted(named_b)),
+                           "solver_message": r["solver"]["message"]})
+        write_csv(os.path.join(out, "budget.csv"), budget,
+                  ["scene", "tets", "time_limit_s", "training_s", "optimization_s", "iterations",
+                   "median_reduction_random", "worst_reduction_random", "named", "solver_message"])
+        md.append("\n## Held-out asymmetry against the optimization time budget (about 12k tets)\n")
+        md.append("`symmat_optimize --time_limit=T` (0: no limit, i.e. 500 iterations or the tolerance). "
+                  "Reduction = before / after of l2_rel on the 20 held-out random loads (median, worst) and on "
+                  "the named loads. The paper's own reductions at a similar size (METHOD.md section 9): cuboid "
+                  "4.5x (down) and 11x (outward), cross 58x (down) and 4.7x (spin), in 83 s on 4 cores.\n")
+        md.append("| scene | tets | limit s | training s | optimization s | iterations | median reduction | worst | named |")
+        md.append("|---|---|---|---|---|---|---|---|---|")
+        for b in budget:
+            md.append("| %s | %d | %s | %.2f | %.1f | %d | %.2fx | %.2fx | %s |" % (
+                b["scene"], b["tets"], "%g" % b["time_limit_s"] if b["time_limit_s"] > 0 else "none",
+                b["training_s"], b["optimization_s"], b["iterations"], b["median_reduction_random"],
+                b["worst_reduction_random"], b["named"]))
+        dat_dir = os.path.join(args.work, "plot")
+        plots = []
+        for name in sorted({b["scene"] for b in budget}):
+            with open(os.path.join(dat_dir, "budget_%s.dat" % name), "w") as f:
+                for b in sorted((b for b in budget if b["scene"] == name), key=lambda b: b["optimization_s"]):
+                    f.write("%g %g %g\n" % (b["optimization_s"], b["median_reduction_random"], b["worst_reduction_random"]))
+            plots.append("'%s/budget_%s.dat' u 1:2 w lp pt 7 t '%s median'" % (dat_dir, name, name))
+            plots.append("'%s/budget_%s.dat' u 1:3 w lp dt 2 t '%s worst'" % (dat_dir, name, name))
+        gnuplot("""set terminal pngcairo size 900,600
+set output '%s/budget.png'
+set termoption noenhanced
+set logscale x
+set grid
+set key left top
+set xlabel 'optimization time (s)'
+set ylabel 'held-out l2_rel reduction (before / after)'
+set title 'about 12k tets, 2 cores: held-out asymmetry reduction against the time budget'
+plot %s
+""" % (out, ",\\\n  ".join(plots)))
+
     header = ["# Benchmark summary (%s mode)\n" % args.mode,
               "Machine: %s, %s, %d cores; written by benchmarks/scripts/analyze.py from the run of "
               "scripts/run_benchmarks.sh%s. Times are medians or single runs on a machine shared with other "
