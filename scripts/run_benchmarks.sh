@@ -133,7 +133,7 @@ BIG=4000; HUGE=${BENCH_HUGE:-150000}
 if [[ $QUICK == 1 ]]; then ITER_SMALL=50; else ITER_SMALL=500; fi
 ITER_BIG=${BENCH_ITER_BIG:-20}; ITER_HUGE=${BENCH_ITER_HUGE:-10}
 RUNS="$WORK/reports/table1_runs.txt"
-[[ ${BENCH_APPEND:-0} == 1 ]] || : >"$RUNS"
+step table1 && [[ ${BENCH_APPEND:-0} != 1 ]] && : >"$RUNS"
 touch "$RUNS"
 step table1 && while read -r family scene; do
   name=$(basename "$scene" .json)

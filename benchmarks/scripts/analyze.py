@@ -123,6 +123,31 @@ def gnuplot(script):
         print("gnuplot failed: %s" % e, file=sys.stderr)
 
 
+def read_budget(rep):
+    """The --time_limit runs of the budget step (empty if that step did not run)."""
+    budget_runs = os.path.join(rep, "budget_runs.txt")
+    budget = []
+    if not os.path.exists(budget_runs):
+        return budget
+    for line in open(budget_runs):
+        name, limit = line.split()
+        path = os.path.join(rep, "%s.budget%s.opt.json" % (name, limit))
+        if not os.path.exists(path):
+            print("no report for %s budget %s" % (name, limit), file=sys.stderr)
+            continue
+        r = json.load(open(path))
+        named_b, rand_b = load_metrics(r["loads"], "before")
+        named_a, rand_a = load_metrics(r["loads"], "after")
+        ratios = [b / a for b, a in zip(rand_b, rand_a) if a > 0]
+        budget.append({"scene": name, "tets": r["scene"]["tets"], "time_limit_s": float(limit),
+                       "training_s": r["training_seconds"], "optimization_s": r["optimization_seconds"],
+                       "iterations": r["iterations"], "median_reduction_random": median(ratios),
+                       "worst_reduction_random": min(ratios),
+                       "named": " ".join("%s %.2fx" % (k, named_b[k] / named_a[k]) for k in sorted(named_b)),
+                       "solver_message": r["solver"]["message"]})
+    return budget
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--work", required=True)
@@ -218,33 +243,36 @@ def main():
                "exponent_factorization_s", "exponent_wall_s", "exponent_peak_rss_mb"])
 
     # ---- Targets -------------------------------------------------------------------------------
+    budget = read_budget(rep)
     md.append("\n## Targets (measured, not asserted)\n")
     def nearest(family, tets):
         rows = [r for r in table if r["family"] == family]
         return min(rows, key=lambda r: abs(math.log(r["tets"] / tets))) if rows else None
-    r12 = nearest("cuboid", 12000)
-    if r12:
-        md.append("- About 12k tets (%s, %d tets, %d iterations, %s): training %.2f s (target <= 2 s: %s), "
-                  "optimization %.2f s (target <= 10 s: %s)." % (
-                      r12["scene"], r12["tets"], r12["iterations"], r12["solver_message"], r12["training_s"],
-                      "met" if r12["training_s"] <= 2 else "NOT met", r12["optimization_s"],
-                      "met" if r12["optimization_s"] <= 10 else "NOT met"))
-        conv = [r for r in table if r["family"] == "cuboid" and r["capped"] == "no"]
-        if conv and r12["capped"] == "yes":
-            iters = max(r["iterations"] for r in conv)
-            md.append("  Run to convergence with %d iterations (the most a converged run of the series needed, "
-                      "about one evaluation each), the optimization would take about %.0f s (s/eval x iterations)." % (
-                          iters, r12["s_per_eval_est"] * iters))
+    # Iterations to the paper's termination (tolerance or 500) at about 12k tets, per family: from
+    # the budget step's unlimited run; without it, the iteration limit.
+    family_of = {r["scene"]: r["family"] for r in table}
+    unlimited = {family_of.get(b["scene"]): b for b in budget if b["time_limit_s"] == 0}
+    for fam in ("cuboid", "cross", "fan"):
+        b = unlimited.get(fam)
+        if b:
+            ten = [x for x in budget if x["scene"] == b["scene"] and x["time_limit_s"] == 10]
+            md.append("- About 12k tets (%s, %d tets), run to the paper's termination: training %.2f s (target <= 2 s: "
+                      "%s), optimization %.1f s in %d iterations (%s; target <= 10 s: %s)%s." % (
+                          b["scene"], b["tets"], b["training_s"], "met" if b["training_s"] <= 2 else "NOT met",
+                          b["optimization_s"], b["iterations"], b["solver_message"],
+                          "met" if b["optimization_s"] <= 10 else "NOT met",
+                          "; with `--time_limit=10`: %d iterations, held-out median reduction %.2fx against %.2fx "
+                          "unlimited" % (ten[0]["iterations"], ten[0]["median_reduction_random"],
+                                         b["median_reduction_random"]) if ten else ""))
     for fam in ("cuboid", "cross", "fan"):
         r100 = nearest(fam, 100000)
         if r100 and r100["tets"] > 50000:
-            conv = [r for r in table if r["family"] == fam and r["capped"] == "no"]
-            iters = max(r["iterations"] for r in conv) if conv else 500
-            # converged runs take about one evaluation per iteration (evaluations / iterations ~ 1.02)
+            iters = unlimited[fam]["iterations"] if fam in unlimited else 500
+            # about one evaluation per iteration once the line search settles
             est = r100["wall_s"] - r100["optimization_s"] + r100["s_per_eval_est"] * (iters + 2)
             md.append("- About 100k tets (%s, %d tets): %d capped iterations took wall %.1f s, peak RSS %.0f MB "
-                      "(target 4 GB: %s). End to end with %d iterations (the most any converged run of this "
-                      "series needed) extrapolates to %.0f s (target <= 180 s: %s)." % (
+                      "(target 4 GB: %s). End to end with %d iterations (what the 12k-tet run of the family "
+                      "needed) extrapolates to %.0f s (target <= 180 s: %s)." % (
                           r100["scene"], r100["tets"], r100["iterations"], r100["wall_s"], r100["peak_rss_mb"],
                           "met" if r100["peak_rss_mb"] <= 4096 else "NOT met", iters, est,
                           "met" if est <= 180 else "NOT met"))
@@ -303,7 +331,7 @@ def main():
     write_csv(os.path.join(out, "kernels.csv"), krows, kfields)
     md.append("\n## Kernels (Google Benchmark medians of wall time, ms; Locate is per batch of 10,000 random points of the bounding box enlarged by 10%, serial, so its CPU time is also given)\n")
     md.append("gather_estimate = EnergyValueAndGradient - EnergyValue - BlockSolve70 (the adjoint solve): "
-              "the O(N |E| 144) gather plus S^T W S U; BM_Gather times the gather loop alone, and "
+              "the O(N |E|) gather plus S^T W S U; BM_Gather times the gather loop alone, and "
               "gather_share_of_gradient_eval = BM_Gather / EnergyValueAndGradient.\n")
     md.append("| " + " | ".join(kfields) + " |")
     md.append("|" + "---|" * len(kfields))
@@ -447,25 +475,7 @@ plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
 """ % (out, dat, dat, dat, dat, dat))
 
     # ---- Held-out asymmetry against a time budget ------------------------------------------
-    budget_runs = os.path.join(rep, "budget_runs.txt")
-    if os.path.exists(budget_runs):
-        budget = []
-        for line in open(budget_runs):
-            name, limit = line.split()
-            path = os.path.join(rep, "%s.budget%s.opt.json" % (name, limit))
-            if not os.path.exists(path):
-                print("no report for %s budget %s" % (name, limit), file=sys.stderr)
-                continue
-            r = json.load(open(path))
-            named_b, rand_b = load_metrics(r["loads"], "before")
-            named_a, rand_a = load_metrics(r["loads"], "after")
-            ratios = [b / a for b, a in zip(rand_b, rand_a) if a > 0]
-            budget.append({"scene": name, "tets": r["scene"]["tets"], "time_limit_s": float(limit),
-                           "training_s": r["training_seconds"], "optimization_s": r["optimization_seconds"],
-                           "iterations": r["iterations"], "median_reduction_random": median(ratios),
-                           "worst_reduction_random": min(ratios),
-                           "named": " ".join("%s %.2fx" % (k, named_b[k] / named_a[k]) for k in sorted(named_b)),
-                           "solver_message": r["solver"]["message"]})
+    if budget:
         write_csv(os.path.join(out, "budget.csv"), budget,
                   ["scene", "tets", "time_limit_s", "training_s", "optimization_s", "iterations",
                    "median_reduction_random", "worst_reduction_random", "named", "solver_message"])
