@@ -61,6 +61,9 @@ DEFINE_double(mass_weight_fidelity, 30.0, "Weight of the fidelity to the unscale
 DEFINE_double(mass_weight_reg, 0.1, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
 DEFINE_int32(mass_random_loads, 40, "Training loads random:1... (must stay below the held-out 1001).");
 DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
+DEFINE_int32(mass_validation_loads, 10,
+             "Safeguard of the mass step: validation loads random:501... and bump:501..., this many of each; "
+             "r steps back towards 1 until none of them gets worse (0: no safeguard).");
 DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");
 
 namespace {
@@ -225,6 +228,7 @@ int main(int argc, char** argv) {
     mass_options.num_random_loads = FLAGS_mass_random_loads;
     mass_options.num_bump_loads = FLAGS_mass_bump_loads;
     mass_options.max_iterations = FLAGS_mass_max_iterations;
+    mass_options.num_validation_loads = FLAGS_mass_validation_loads;
     mass_options.progress = FLAGS_progress;
     if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output, &report, &error)) {
       return Fail("--optimize_mass: " + error);

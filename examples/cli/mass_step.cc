@@ -42,7 +42,16 @@ bool RunMassStep(const LoadedScene& scene, const Eigen::VectorXd& s, const std::
   nlohmann::json mass = {{"time_step", result.time_step}, {"iterations", result.summary.iterations},
                          {"seconds", result.seconds}, {"message", result.summary.message},
                          {"training_loads", result.training_loads},
-                         {"r", {{"min", result.r.minCoeff()}, {"max", result.r.maxCoeff()}}}};
+                         {"r", {{"min", result.r.minCoeff()}, {"max", result.r.maxCoeff()}}},
+                         {"safeguard", {{"step", result.step}, {"validation_loads", result.validation_loads},
+                                        {"validation_median_ratio", result.validation_median_ratio},
+                                        {"validation_worst_ratio", result.validation_worst_ratio}}}};
+  if (!result.validation_loads.empty()) {
+    std::printf("mass safeguard: r = MassScale(1 + t (q - 1)) with t = %.2f on %d validation loads (median %.3fx, "
+                "worst %.3fx)%s\n", result.step, static_cast<int>(result.validation_loads.size()),
+                result.validation_median_ratio, result.validation_worst_ratio,
+                result.step == 0 ? ": no safe gain, r = 1" : "");
+  }
   std::printf("rest-state acceleration (M(r) + h^2 K(s)) a = f, h = %g, stiffness-optimized s:\n", options.time_step);
   std::printf("%-14s %14s %14s %9s\n", "load", "l2_rel r = 1", "l2_rel r opt", "ratio");
   std::vector<double> held_out;

@@ -1,9 +1,11 @@
 #include "symmat/dynamics/optimize_mass.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
 
+#include "symmat/dynamics/acceleration_report.h"
 #include "symmat/dynamics/mass_parameterization.h"
 #include "symmat/dynamics/rest_acceleration.h"
 #include "symmat/fem/dof_map.h"
@@ -31,8 +33,76 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
     msg << "training seeds random:" << o.first_seed << "..." << o.first_seed + o.num_random_loads - 1
         << " reach the held-out loads random:1001-1020";
   else if (o.max_iterations < 0) msg << "the iteration limit must be non-negative";
+  else if (o.num_validation_loads < 0 || o.num_validation_loads > 400)
+    msg << "num_validation_loads must be in [0, 400] (got " << o.num_validation_loads << ")";
+  else if (o.first_seed + std::max(o.num_random_loads, o.num_bump_loads) > 501)
+    msg << "training seeds reach the validation loads (seed 501 and up)";
   *error = msg.str();
   return error->empty();
+}
+
+// Nodal forces (3 #V by names) of named symmetric loads.
+bool MakeLoads(const StaticSetup& setup, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
+               std::string* error) {
+  loads->resize(3 * setup.mesh().num_nodes(), static_cast<Eigen::Index>(names.size()));
+  for (size_t j = 0; j < names.size(); ++j) {
+    SymmetricLoad load;
+    if (!MakeSymmetricLoad(names[j], setup.mesh(), setup.group(), &load, error)) return false;
+    loads->col(static_cast<Eigen::Index>(j)) = DiscretizeLoad(setup.mesh(), load.density, setup.nodal_volumes());
+  }
+  return true;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Step 3 of OptimizeMass: the largest t whose r(t) passes the validation tests.
+bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassParameterization& parameterization,
+               const Eigen::VectorXd& q, const MassOptimizationOptions& options, MassOptimizationResult* result,
+               std::string* error) {
+  const int n = options.num_validation_loads;
+  for (int k = 0; k < n; ++k) result->validation_loads.push_back("random:" + std::to_string(501 + k));
+  for (int k = 0; k < n; ++k) result->validation_loads.push_back("bump:" + std::to_string(501 + k));
+  Eigen::MatrixXd loads;
+  if (!MakeLoads(setup, result->validation_loads, &loads, error)) return false;
+  constexpr int kFrequencies = 5;
+  MassStateReport reference;
+  if (!ReportMassState(setup, s, Eigen::VectorXd::Ones(setup.mesh().num_nodes()), options.time_step, loads,
+                       kFrequencies, &reference, error)) {
+    return false;
+  }
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(q.size());
+  for (const double t : {1.0, 0.75, 0.5, 0.25}) {
+    const Eigen::VectorXd r = parameterization.MassScale(ones + t * (q - ones));
+    MassStateReport state;
+    if (!ReportMassState(setup, s, r, options.time_step, loads, kFrequencies, &state, error)) return false;
+    std::vector<double> ratios;
+    for (size_t j = 0; j < state.loads.size(); ++j) {
+      ratios.push_back(reference.loads[j].l2_rel / std::max(state.loads[j].l2_rel, 1e-300));
+    }
+    const double worst = *std::min_element(ratios.begin(), ratios.end());
+    const double frequency_change = (state.omega.array() / reference.omega.array() - 1).abs().maxCoeff();
+    const double acceleration_change = std::abs(state.max_acceleration / reference.max_acceleration - 1);
+    if (options.progress) {
+      std::fprintf(stderr, "mass safeguard t = %.2f: validation median %.3fx worst %.3fx, eigenfrequencies %.2f%%, "
+                           "max |a| %.2f%%\n", t, Median(ratios), worst, 100 * frequency_change,
+                   100 * acceleration_change);
+    }
+    if (worst >= 1.0 && frequency_change <= options.max_frequency_change &&
+        acceleration_change <= options.max_acceleration_change) {
+      result->step = t;
+      result->r = r;
+      result->validation_worst_ratio = worst;
+      result->validation_median_ratio = Median(ratios);
+      return true;
+    }
+  }
+  result->step = 0;
+  result->r = Eigen::VectorXd::Ones(setup.mesh().num_nodes());
+  result->validation_worst_ratio = result->validation_median_ratio = 1.0;
+  return true;
 }
 
 }  // namespace
@@ -44,18 +114,13 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const Mass
     return false;
   }
   const auto start = std::chrono::steady_clock::now();
-  const TetMesh& mesh = setup.mesh();
   result->training_loads.clear();
   for (int k = 0; k < options.num_random_loads; ++k)
     result->training_loads.push_back("random:" + std::to_string(options.first_seed + k));
   for (int k = 0; k < options.num_bump_loads; ++k)
     result->training_loads.push_back("bump:" + std::to_string(options.first_seed + k));
-  Eigen::MatrixXd loads(3 * mesh.num_nodes(), result->training_loads.size());
-  for (size_t j = 0; j < result->training_loads.size(); ++j) {
-    SymmetricLoad load;
-    if (!MakeSymmetricLoad(result->training_loads[j], mesh, setup.group(), &load, error)) return false;
-    loads.col(j) = DiscretizeLoad(mesh, load.density, setup.nodal_volumes());
-  }
+  Eigen::MatrixXd loads;
+  if (!MakeLoads(setup, result->training_loads, &loads, error)) return false;
 
   RestAccelerationSystem system(setup, s, options.time_step);
   if (!system.Initialize(error)) return false;
@@ -87,6 +152,11 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const Mass
   }
   if (!objective.EvaluateObjective(q, &value, nullptr, &result->final_terms, error)) return false;
   result->r = parameterization.MassScale(q);
+  result->step = 1;
+  result->validation_loads.clear();
+  if (options.num_validation_loads > 0 && !Safeguard(setup, s, parameterization, q, options, result, error)) {
+    return false;
+  }
   result->time_step = options.time_step;
   result->free_mass_before = parameterization.reference_free_mass();
   result->free_mass_after = parameterization.FreeMass(result->r);

@@ -6,7 +6,9 @@
 //      (random:K quadratic polynomials and bump:K Gaussian bumps, K = 1, 2, ...; the held-out
 //      loads of symmat_optimize are random:1001-1020, and training seeds may not reach them);
 //   2. minimize the MassObjective (asymmetry + fidelity + regularizer) with bounded L-BFGS-B over
-//      q in [r_min, r_max], from q = 1, with the free-node mass kept exactly by normalization.
+//      q in [r_min, r_max], from q = 1, with the free-node mass kept exactly by normalization;
+//   3. step back towards r = 1 as far as validation loads (other seeds) need, so that r does no
+//      harm: no validation load worse, eigenfrequencies and the size of a kept.
 //
 // The result holds only at the time step it was trained for (a prototype measured it 1.5-3x
 // worse at h = 0.003 than at h = 0.01), so the result stores h (MassOptimizationResult::time_step,
@@ -37,6 +39,15 @@ struct MassOptimizationOptions {
   int max_iterations = 200;
   double tolerance = 1e-7;
   bool progress = true;  // one line per iteration on stderr
+  // Safeguard on validation loads that neither training nor the held-out set uses
+  // (random:501... and bump:501..., num_validation_loads of each; 0: no safeguard). The result is
+  // r(t) = MassScale(1 + t (q - 1)) for the largest t in {1, 3/4, 1/2, 1/4, 0} at which no
+  // validation load's acceleration asymmetry grows, the five lowest eigenfrequencies move by at
+  // most max_frequency_change and the largest |a| by at most max_acceleration_change (relative);
+  // t = 0 is r = 1 (BUILD_NOTES.md, "Mass step").
+  int num_validation_loads = 10;
+  double max_frequency_change = 0.015;
+  double max_acceleration_change = 0.02;
 };
 
 struct MassOptimizationResult {
@@ -46,6 +57,10 @@ struct MassOptimizationResult {
   MassObjectiveTerms initial_terms, final_terms;
   double free_mass_before = 0, free_mass_after = 0;  // sum of r_n m_n over free nodes
   std::vector<std::string> training_loads;
+  std::vector<std::string> validation_loads;
+  double step = 1;  // the safeguard's t (1: the optimizer's r unchanged, 0: r = 1)
+  double validation_worst_ratio = 0;   // at step: min over validation loads of l2_rel(r = 1) / l2_rel(r)
+  double validation_median_ratio = 0;  // at step
   double seconds = 0;
 };
 

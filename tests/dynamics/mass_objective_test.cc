@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "symmat/dynamics/acceleration_report.h"
 #include "symmat/dynamics/mass_parameterization.h"
 #include "symmat/dynamics/optimize_mass.h"
 #include "symmat/dynamics/rest_acceleration.h"
@@ -130,6 +131,52 @@ TEST(OptimizeMass, LowersTheTrainingAsymmetryAndKeepsTheFreeMass) {
   for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
     if (scene.setup->node_is_fixed()[n]) EXPECT_EQ(result.r[n], 1.0);
   }
+}
+
+TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeOfA) {
+  DynamicsScene scene;
+  const Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.mesh.num_tets());
+  MassOptimizationOptions options;
+  options.num_random_loads = 6;
+  options.num_bump_loads = 4;
+  options.max_iterations = 30;
+  options.progress = false;
+  options.num_validation_loads = 0;
+  MassOptimizationResult unguarded, guarded;
+  std::string error;
+  ASSERT_TRUE(OptimizeMass(*scene.setup, s, options, &unguarded, &error)) << error;
+  EXPECT_EQ(unguarded.step, 1.0);
+  EXPECT_TRUE(unguarded.validation_loads.empty());
+  EXPECT_GT((unguarded.r.array() - 1).abs().maxCoeff(), 1e-3);
+
+  options.num_validation_loads = 3;
+  ASSERT_TRUE(OptimizeMass(*scene.setup, s, options, &guarded, &error)) << error;
+  ASSERT_EQ(guarded.validation_loads.size(), 6u);
+  EXPECT_EQ(guarded.validation_loads.front(), "random:501");
+  EXPECT_EQ(guarded.validation_loads.back(), "bump:503");
+  EXPECT_TRUE(guarded.step == 0 || guarded.step == 0.25 || guarded.step == 0.5 || guarded.step == 0.75 ||
+              guarded.step == 1) << guarded.step;
+  // Checked again from scratch: no validation load worse, frequencies and max |a| kept.
+  Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 6);
+  for (int j = 0; j < 6; ++j) loads.col(j) = scene.Load(guarded.validation_loads[j]);
+  MassStateReport before, after;
+  ASSERT_TRUE(ReportMassState(*scene.setup, s, Eigen::VectorXd::Ones(scene.mesh.num_nodes()), 0.01, loads, 5,
+                              &before, &error)) << error;
+  ASSERT_TRUE(ReportMassState(*scene.setup, s, guarded.r, 0.01, loads, 5, &after, &error)) << error;
+  for (int j = 0; j < 6; ++j) EXPECT_LE(after.loads[j].l2_rel, before.loads[j].l2_rel * (1 + 1e-12)) << j;
+  EXPECT_LE((after.omega.array() / before.omega.array() - 1).abs().maxCoeff(), options.max_frequency_change);
+  EXPECT_LE(std::abs(after.max_acceleration / before.max_acceleration - 1), options.max_acceleration_change);
+  EXPECT_NEAR(after.free_mass / before.free_mass, 1.0, 1e-12);
+}
+
+TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheValidationLoads) {
+  DynamicsScene scene;
+  MassOptimizationOptions options;
+  options.first_seed = 480;
+  MassOptimizationResult result;
+  std::string error;
+  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error));
+  EXPECT_NE(error.find("validation"), std::string::npos) << error;
 }
 
 TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheHeldOutLoads) {
