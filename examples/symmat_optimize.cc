@@ -64,6 +64,8 @@ DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
 DEFINE_int32(mass_validation_loads, 10,
              "Safeguard of the mass step: validation loads random:501... and bump:501..., this many of each; "
              "r steps back towards 1 until none of them gets worse (0: no safeguard).");
+DEFINE_double(mass_validation_min_ratio, 1.0,
+              "Safeguard of the mass step: the least accepted ratio l2_rel(r = 1) / l2_rel(r) of a validation load.");
 DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");
 
 namespace {
@@ -229,6 +231,7 @@ int main(int argc, char** argv) {
     mass_options.num_bump_loads = FLAGS_mass_bump_loads;
     mass_options.max_iterations = FLAGS_mass_max_iterations;
     mass_options.num_validation_loads = FLAGS_mass_validation_loads;
+    mass_options.min_validation_ratio = FLAGS_mass_validation_min_ratio;
     mass_options.progress = FLAGS_progress;
     if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output, &report, &error)) {
       return Fail("--optimize_mass: " + error);

@@ -35,6 +35,7 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
   else if (o.max_iterations < 0) msg << "the iteration limit must be non-negative";
   else if (o.num_validation_loads < 0 || o.num_validation_loads > 400)
     msg << "num_validation_loads must be in [0, 400] (got " << o.num_validation_loads << ")";
+  else if (!(o.min_validation_ratio > 0)) msg << "min_validation_ratio must be positive";
   else if (o.first_seed + std::max(o.num_random_loads, o.num_bump_loads) > 501)
     msg << "training seeds reach the validation loads (seed 501 and up)";
   *error = msg.str();
@@ -90,7 +91,7 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassPar
                            "max |a| %.2f%%\n", t, Median(ratios), worst, 100 * frequency_change,
                    100 * acceleration_change);
     }
-    if (worst >= 1.0 && frequency_change <= options.max_frequency_change &&
+    if (worst >= options.min_validation_ratio && frequency_change <= options.max_frequency_change &&
         acceleration_change <= options.max_acceleration_change) {
       result->step = t;
       result->r = r;

@@ -41,11 +41,13 @@ struct MassOptimizationOptions {
   bool progress = true;  // one line per iteration on stderr
   // Safeguard on validation loads that neither training nor the held-out set uses
   // (random:501... and bump:501..., num_validation_loads of each; 0: no safeguard). The result is
-  // r(t) = MassScale(1 + t (q - 1)) for the largest t in {1, 3/4, 1/2, 1/4, 0} at which no
-  // validation load's acceleration asymmetry grows, the five lowest eigenfrequencies move by at
+  // r(t) = MassScale(1 + t (q - 1)) for the largest t in {1, 3/4, 1/2, 1/4, 0} at which every
+  // validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least min_validation_ratio (1: no
+  // load's acceleration asymmetry grows), the five lowest eigenfrequencies move by at
   // most max_frequency_change and the largest |a| by at most max_acceleration_change (relative);
   // t = 0 is r = 1 (BUILD_NOTES.md, "Mass step").
   int num_validation_loads = 10;
+  double min_validation_ratio = 1.0;
   double max_frequency_change = 0.015;
   double max_acceleration_change = 0.02;
 };
