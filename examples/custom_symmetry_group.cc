@@ -14,6 +14,7 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include "symmat/fem/blas_threads.h"
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/io/read_mesh.h"
 #include "symmat/scene/evaluate_loads.h"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   using namespace symmat;
+  SetBlasThreads(1);  // OpenBLAS' idle threads would compete with symmat's OpenMP loops
   std::string error;
   TetMesh mesh;
   if (!ReadMesh(FLAGS_mesh, &mesh, nullptr, &error)) return Fail(error);

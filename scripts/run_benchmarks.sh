@@ -10,7 +10,7 @@
 #   --out DIR      results folder (default benchmarks/results)
 # Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh), and to rerun a part:
 #   BENCH_FAMILIES   series to run (default "cuboid cross fan")
-#   BENCH_STEPS      steps to run (default "micro table1 mirror ratio budget analyze")
+#   BENCH_STEPS      steps to run (default "micro table1 mirror dynamic ratio budget analyze")
 #   BENCH_APPEND=1   keep the Table 1 runs already in WORK (a scene run again replaces its row)
 #   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and above BENCH_HUGE tets (20, 10)
 #   BENCH_HUGE       default 150000
@@ -21,7 +21,8 @@
 # meshes above 4k tets are capped at
 # --max_iterations=20, above 150k at 10) -> 5 static solve cost (bm_iteration_ratio
 # --solve_only) and asymmetry of the mirrored meshes (symmat_eval) -> 6 iteration / floor ratio
-# (bm_iteration_ratio) -> 7 held-out asymmetry against an optimization time budget at about 12k
+# (bm_iteration_ratio); 5b a measured 1-second linear dynamic run (symmat_simulate) per cuboid mesh
+# -> 7 held-out asymmetry against an optimization time budget at about 12k
 # tets (--time_limit 5, 10, 20, 40 s and no limit) -> 8 benchmarks/scripts/analyze.py: CSVs, fits,
 # gnuplot PNGs, summary.md.
 set -euo pipefail
@@ -46,7 +47,7 @@ done
 PY=/usr/bin/python3
 GMSH=${GMSH:-gmsh}
 FAMILIES=${BENCH_FAMILIES:-cuboid cross fan}
-STEPS=" ${BENCH_STEPS:-micro table1 mirror ratio budget analyze} "
+STEPS=" ${BENCH_STEPS:-micro table1 mirror dynamic ratio budget analyze} "
 step() { [[ $STEPS == *" $1 "* ]]; }
 mkdir -p "$WORK/series" "$WORK/mirror" "$WORK/scenes" "$WORK/reports" "$OUT"
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
@@ -58,9 +59,9 @@ if [[ $BUILD_FIRST == 1 ]]; then
   cmake --build "$BUILD" -j2 >"$WORK/build.log"
 fi
 bin() { find "$BUILD" -type f -name "$1" -perm -u+x | head -1; }
-OPT=$(bin symmat_optimize); EVAL=$(bin symmat_eval)
+OPT=$(bin symmat_optimize); EVAL=$(bin symmat_eval); SIM=$(bin symmat_simulate)
 BM_FEM=$(bin bm_fem); BM_ENERGY=$(bin bm_energy); BM_RATIO=$(bin bm_iteration_ratio)
-for b in "$OPT" "$EVAL" "$BM_FEM" "$BM_ENERGY" "$BM_RATIO"; do [[ -x $b ]] || { echo "missing binary in $BUILD" >&2; exit 1; }; done
+for b in "$OPT" "$EVAL" "$SIM" "$BM_FEM" "$BM_ENERGY" "$BM_RATIO"; do [[ -x $b ]] || { echo "missing binary in $BUILD" >&2; exit 1; }; done
 
 # A scene file for a generated mesh: the committed scene's settings with another mesh.
 make_scene() {  # TEMPLATE.json MESH NAME -> prints the new scene path
@@ -143,8 +144,10 @@ step table1 && while read -r family scene; do
   tets=$(awk -F= '$1 == "tets" {print $2}' "$WORK/reports/$name.solve.txt")
   iters=$ITER_SMALL; [[ $tets -gt $BIG ]] && iters=$ITER_BIG; [[ $tets -gt $HUGE ]] && iters=$ITER_HUGE
   log "symmat_optimize $name ($tets tets, --max_iterations=$iters)"
+  # the meshes optimized to convergence keep their material for the dynamic runs of step 5
+  material=(); [[ $tets -le $BIG ]] && material=(--output="$WORK/reports/$name.material.vtu")
   /usr/bin/time -v -o "$WORK/reports/$name.time.txt" "$OPT" --scene="$scene" --progress=false \
-    --max_iterations="$iters" --num_held_out=20 --report="$WORK/reports/$name.opt.json" \
+    --max_iterations="$iters" --num_held_out=20 --report="$WORK/reports/$name.opt.json" "${material[@]}" \
     >"$WORK/reports/$name.opt.log" 2>&1 || log "symmat_optimize failed on $name (see $WORK/reports/$name.opt.log)"
   grep -v " $name " "$RUNS" >"$RUNS.new" || true
   echo "$family $name $iters" >>"$RUNS.new"
@@ -160,6 +163,40 @@ step mirror && for scene in "${MIRRORS[@]}"; do
   "$EVAL" --scene="$scene" --load="$LOADS" --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
   "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>/dev/null
   echo "$name" >>"$WORK/reports/mirror_runs.txt"
+done
+
+# 5b. A 1-second dynamic run (linear implicit Euler, h = 0.01, an impulse of down_ends, then free
+# vibration) on every cuboid mesh, unoptimized and (where step 4 kept it) with the optimized
+# material, and on the mirrored references: the wall time of symmat_simulate and the run l2_rel.
+run_dynamic() {  # SCENE MATERIAL_OR_EMPTY TAG
+  local flags=(--scene="$1" --model=linear --duration=1 --scenario=impulse --frame_every=0
+               --variants=material --output_prefix="$WORK/dynamic/$3")
+  [[ -n $2 ]] && flags+=(--material="$2")
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$SIM" "${flags[@]}" </dev/null >"$WORK/reports/$3.log" 2>&1 || { log "symmat_simulate failed ($3)"; return 0; }
+  t1=$(date +%s.%N)
+  awk -v wall="$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')" '$1 == "material" {
+      for (i = 1; i <= NF; ++i) { if ($i == "run") run = $(i + 2); if ($i == "time-averaged") avg = $(i + 2) }
+    } END { printf "wall_seconds=%s\nrun_l2_rel=%s\nmean_l2_rel=%s\n", wall, run, avg }' \
+    "$WORK/reports/$3.log" >"$WORK/reports/$3.txt"
+}
+step dynamic && mkdir -p "$WORK/dynamic" && : >"$WORK/reports/dynamic_runs.txt"
+step dynamic && while read -r family scene; do
+  [[ $family == cuboid ]] || continue
+  name=$(basename "$scene" .json)
+  log "symmat_simulate $name (1 s, linear)"
+  run_dynamic "$scene" "" "$name.dyn"
+  if [[ -f $WORK/reports/$name.material.vtu ]]; then
+    run_dynamic "$scene" "$WORK/reports/$name.material.vtu" "$name.dynopt"
+  fi
+  echo "$name" >>"$WORK/reports/dynamic_runs.txt"
+done <"$SCENES_TXT"
+step dynamic && for scene in "${MIRRORS[@]}"; do
+  name=$(basename "$scene" .json)
+  log "symmat_simulate $name (1 s, linear)"
+  run_dynamic "$scene" "" "$name.dyn"
+  echo "$name" >>"$WORK/reports/dynamic_runs.txt"
 done
 
 # 6. One optimizer iteration against one factorization + one 40-RHS solve, side by side.

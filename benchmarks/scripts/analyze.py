@@ -339,20 +339,28 @@ def main():
         md.append("| " + " | ".join(("%.3g" % r[f]) if isinstance(r.get(f), float) else str(r.get(f, "")) for f in kfields) + " |")
 
     # ---- Speed-error study ------------------------------------------------------------------------
+    def dynamic(tag):
+        """wall_seconds and run_l2_rel of a 1 s symmat_simulate run of step 5b (NaN if absent)."""
+        k = read_kv(os.path.join(rep, tag + ".txt"))
+        def number(key):
+            return k[key] if isinstance(k.get(key), float) else float("nan")
+        return number("wall_seconds"), number("run_l2_rel")
     se = []
     cub = [r for r in table if r["family"] == "cuboid"]
     for r in cub:
         named = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
+        dyn_s, dyn_l2 = dynamic(r["scene"] + ".dyn")
         se.append({"kind": "refined (s = 1)", "scene": r["scene"], "tets": r["tets"],
                    "static_solve_s": r["factorization_s"] + r["solve1_s"],
-                   "dynamic_1s_estimate_s": 100 * (r["factorization_s"] + r["solve1_s"]),
+                   "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
                    "median_l2_rel_random": r["median_l2_rel_random_before"],
                    "geomean_l2_rel_named": geomean(list(named.values()))})
         if r["max_iterations"] > 20:  # the coarse meshes, optimized to convergence (or to the cap of 500 / 50)
             named_a = {k[7:-6]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_after")}
+            dyn_s, dyn_l2 = dynamic(r["scene"] + ".dynopt")
             se.append({"kind": "optimized", "scene": r["scene"], "tets": r["tets"],
                        "static_solve_s": r["factorization_s"] + r["solve1_s"],
-                       "dynamic_1s_estimate_s": 100 * (r["factorization_s"] + r["solve1_s"]),
+                       "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
                        "median_l2_rel_random": r["median_l2_rel_random_after"],
                        "geomean_l2_rel_named": geomean(list(named_a.values()))})
     mr = os.path.join(rep, "mirror_runs.txt")
@@ -360,36 +368,47 @@ def main():
         ev = json.load(open(os.path.join(rep, name + ".eval.json")))
         s = read_kv(os.path.join(rep, name + ".solve.txt"))
         named, rand = load_metrics(ev["loads"], None)
+        dyn_s, dyn_l2 = dynamic(name + ".dyn")
         se.append({"kind": "mirrored (exactly symmetric)", "scene": name, "tets": ev["scene"]["tets"],
                    "static_solve_s": s["factorization_seconds"] + s["solve1_seconds"],
-                   "dynamic_1s_estimate_s": 100 * (s["factorization_seconds"] + s["solve1_seconds"]),
+                   "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
                    "median_l2_rel_random": median(rand), "geomean_l2_rel_named": geomean(list(named.values()))})
     write_csv(os.path.join(out, "speed_error.csv"), se,
-              ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_estimate_s", "median_l2_rel_random",
-               "geomean_l2_rel_named"])
+              ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_s", "median_l2_rel_random",
+               "geomean_l2_rel_named", "dynamic_run_l2_rel"])
     md.append("\n## Speed against error (cuboid; asymmetry l2_rel on the boundary samples of Omega_1)\n")
     md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
-              "median of 3). A 1-second implicit-Euler run is estimated as 100 x that (100 steps at h = 0.01; "
-              "a linear run with fixed h could reuse one factorization). Loads: down_ends, outward "
-              "(geometric mean of the two) and random:1001..1020 (median).\n")
-    md.append("| kind | scene | tets | static solve s | 1 s dynamics est. s | median l2_rel random | geomean l2_rel named |")
-    md.append("|---|---|---|---|---|---|---|")
+              "median of 3); static loads: down_ends, outward (geometric mean of the two) and random:1001..1020 "
+              "(median). 1 s dynamics = wall time of `symmat_simulate --model=linear --duration=1 "
+              "--scenario=impulse` (implicit Euler, h = 0.01, one factorization, 100 steps; mesh reading and "
+              "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run.\n")
+    md.append("| kind | scene | tets | static solve s | 1 s dynamics s | median l2_rel random | geomean l2_rel named | dynamics run l2_rel |")
+    md.append("|---|---|---|---|---|---|---|---|")
     for r in se:
-        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e |" % (r["kind"], r["scene"], r["tets"], r["static_solve_s"],
-                                                                r["dynamic_1s_estimate_s"], r["median_l2_rel_random"],
-                                                                r["geomean_l2_rel_named"]))
+        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e | %.3e |" % (
+            r["kind"], r["scene"], r["tets"], r["static_solve_s"], r["dynamic_1s_s"], r["median_l2_rel_random"],
+            r["geomean_l2_rel_named"], r["dynamic_run_l2_rel"]))
     refined = [r for r in se if r["kind"].startswith("refined")]
     md.append("")
     answers = []
-    fit_t = fit_loglog([r["tets"] for r in refined], [r["static_solve_s"] for r in refined])
-    for metric, label in (("median_l2_rel_random", "held-out random loads"), ("geomean_l2_rel_named", "named loads")):
-        fit_e = fit_loglog([r["tets"] for r in refined], [r[metric] for r in refined])
+    fit_static = fit_loglog([r["tets"] for r in refined], [r["static_solve_s"] for r in refined])
+    dyn_refined = [r for r in refined if not math.isnan(r["dynamic_1s_s"])]
+    fit_dynamic = fit_loglog([r["tets"] for r in dyn_refined], [r["dynamic_1s_s"] for r in dyn_refined]) if len(dyn_refined) >= 2 else None
+    for metric, label, time_key, fit_t in (
+            ("median_l2_rel_random", "held-out random loads", "static_solve_s", fit_static),
+            ("geomean_l2_rel_named", "named loads", "static_solve_s", fit_static),
+            ("dynamic_run_l2_rel", "1 s dynamic run", "dynamic_1s_s", fit_dynamic)):
+        rows = [r for r in refined if not math.isnan(r[metric])]
+        fit_e = fit_loglog([r["tets"] for r in rows], [r[metric] for r in rows]) if len(rows) >= 2 else None
         if not fit_e or not fit_t:
             continue
-        md.append("- Refinement, %s: l2_rel ~ tets^%.3f (solve time ~ tets^%.2f), fitted on %d..%d tets." % (
-            label, fit_e[1], fit_t[1], min(r["tets"] for r in refined), max(r["tets"] for r in refined)))
+        kind = "dynamic run time" if time_key == "dynamic_1s_s" else "static solve time"
+        md.append("- Refinement, %s: l2_rel ~ tets^%.3f (%s ~ tets^%.2f), fitted on %d..%d tets." % (
+            label, fit_e[1], kind, fit_t[1], min(r["tets"] for r in rows), max(r["tets"] for r in rows)))
         for o in [r for r in se if r["kind"] == "optimized"]:
             target = o[metric]
+            if math.isnan(target):
+                continue
             if fit_e[1] >= 0:
                 md.append("  - refinement does not reduce this asymmetry at all in the measured range")
                 continue
@@ -400,15 +419,15 @@ def main():
             maxt = max(r["tets"] for r in refined)
             answers.append({"metric": metric, "optimized_scene": o["scene"], "optimized_tets": o["tets"],
                             "optimized_l2_rel": target, "refined_tets_needed": need,
-                            "element_ratio": need / o["tets"], "solve_s_optimized": o["static_solve_s"],
+                            "element_ratio": need / o["tets"], "solve_s_optimized": o[time_key],
                             "solve_s_optimized_fit": solve_coarse_fit, "solve_s_needed": solve_need,
                             "solve_time_ratio": solve_need / solve_coarse_fit,
                             "extrapolated": "yes" if need > maxt else "no"})
             md.append("  - to match the optimized %s (%d tets, l2_rel %.3e), plain refinement needs about %.3g tets = "
-                      "**%.3gx the elements** and **%.3gx the static solve time** (fitted: %.3g s vs %.3g s; "
+                      "**%.3gx the elements** and **%.3gx the %s** (fitted: %.3g s vs %.3g s; "
                       "measured on the coarse mesh %.3g s)%s." % (
-                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / solve_coarse_fit,
-                          solve_need, solve_coarse_fit, o["static_solve_s"],
+                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / solve_coarse_fit, kind,
+                          solve_need, solve_coarse_fit, o[time_key],
                           ", extrapolated beyond the largest mesh measured (%d tets)" % maxt if need > maxt else ""))
     write_csv(os.path.join(out, "speed_error_answer.csv"), answers,
               ["metric", "optimized_scene", "optimized_tets", "optimized_l2_rel", "refined_tets_needed",
@@ -454,8 +473,9 @@ plot %s
         with open(os.path.join(dat, "se_%s.dat" % short), "w") as f:
             for r in sorted((r for r in se if r["kind"] == kind), key=lambda r: r["tets"]):
                 # A mirrored mesh's asymmetry is round-off (~1e-14): draw it at the bottom of the axis.
-                f.write("%d %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
-                                           max(r["geomean_l2_rel_named"], 1.2e-3)))
+                f.write("%d %g %g %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
+                                                 max(r["geomean_l2_rel_named"], 1.2e-3), r["dynamic_1s_s"],
+                                                 max(r["dynamic_run_l2_rel"], 1.2e-3)))
     gnuplot("""set terminal pngcairo size 1000,650
 set output '%s/speed_error.png'
 set termoption noenhanced
@@ -464,15 +484,30 @@ set yrange [1e-3:0.2]
 set grid
 set key right top
 set format y '%%.0e'
-set xlabel 'static solve time: factorization + 1 solve (s); 1 s of dynamics ~ 100x'
+set xlabel 'static solve time: factorization + 1 solve (s)'
 set ylabel 'asymmetry l2_rel'
-set title 'cuboid: asymmetry against simulation cost (2 cores, loaded machine)'
+set title 'cuboid: static asymmetry against solve cost (2 cores)'
 plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
      '%s/se_refined.dat' u 2:4 w lp pt 5 t 'refined, named loads (geomean)', \\
      '%s/se_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
      '%s/se_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
      '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
 """ % (out, dat, dat, dat, dat, dat))
+    gnuplot("""set terminal pngcairo size 1000,650
+set output '%s/speed_error_dynamic.png'
+set termoption noenhanced
+set logscale xy
+set yrange [1e-3:1]
+set grid
+set key right top
+set format y '%%.0e'
+set xlabel 'wall time of a 1 s linear implicit-Euler run, symmat_simulate (s)'
+set ylabel 'run l2_rel of the motion'
+set title 'cuboid: asymmetry of a 1 s dynamic run (impulse, free vibration) against its cost (2 cores)'
+plot '%s/se_refined.dat' u 5:6 w lp pt 7 t 'refined (s = 1)', \\
+     '%s/se_optimized.dat' u 5:6 w p pt 9 ps 2 t 'optimized coarse mesh', \\
+     '%s/se_mirrored.dat' u 5:6 w p pt 13 ps 2 t 'mirrored symmetric mesh (drawn at the bottom)'
+""" % (out, dat, dat, dat))
 
     # ---- Held-out asymmetry against a time budget ------------------------------------------
     if budget:
