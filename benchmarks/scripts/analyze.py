@@ -195,6 +195,7 @@ def main():
             row["l2_rel_%s_before" % k] = v
             row["l2_rel_%s_after" % k] = named_a[k]
         table.append(row)
+    table.sort(key=lambda r: (r["family"], r["tets"]))
     fields = ["family", "scene", "nodes", "tets", "rows_S", "kernel_dofs", "nnz_L", "forces", "training_s",
               "optimization_s", "iterations", "max_iterations", "capped", "evaluations", "s_per_iteration", "s_per_eval_est",
               "total_s", "wall_s", "peak_rss_mb", "factorization_s", "solve1_s", "solve40_s",
