@@ -182,6 +182,20 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::ve
     *names = SymmetricLoadNames(scene.mesh, *scene.group);
   } else if (flag == "scene") {
     *names = scene.config.loads.empty() ? SymmetricLoadNames(scene.mesh, *scene.group) : scene.config.loads;
+    if (FlagSet("symmetry")) {
+      // --symmetry replaced the scene's group: its loads need not be symmetric under the new one.
+      std::vector<std::string> kept;
+      for (const std::string& name : *names) {
+        SymmetricLoad load;
+        std::string reason;
+        if (MakeSymmetricLoad(name, scene.mesh, *scene.group, &load, &reason)) {
+          kept.push_back(name);
+        } else {
+          std::fprintf(stderr, "note: scene load '%s' left out: %s\n", name.c_str(), reason.c_str());
+        }
+      }
+      *names = kept;
+    }
   } else {
     std::stringstream list(flag);
     std::string name;

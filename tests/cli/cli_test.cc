@@ -311,6 +311,18 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --time_limit=-1" + kQuick, {"--time_limit"});
 }
 
+TEST_F(CliTest, ASymmetryFlagLeavesOutTheSceneLoadsItDoesNotKeepSymmetric) {
+  // cross_2k lists spin, which a mirror of the dihedral group reverses.
+  const RunResult run = RunProgram(kEval, "--scene=" + Quote(kScenes + "/cross_2k.json") +
+                                              " --symmetry=dihedral:0,0,0:0,0,1:4:1,0,0");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("scene load 'spin' left out"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("down_ends"), std::string::npos) << run.output;
+  // Named explicitly, a load that is not symmetric is still an error.
+  ExpectFailure(kEval, "--scene=" + Quote(kScenes + "/cross_2k.json") +
+                           " --symmetry=dihedral:0,0,0:0,0,1:4:1,0,0 --load=spin", {"--load", "spin"});
+}
+
 TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
   ExpectFailure(kOptimize, Cuboid() + " --s_min=0.5 --s_max=0.2" + kQuick, {"--s_min", "--s_max"});
   ExpectFailure(kOptimize, Cuboid() + " --s_min=0" + kQuick, {"--s_min"});
