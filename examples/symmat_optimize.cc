@@ -43,6 +43,9 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
+DEFINE_double(force_compression, 1e-6,
+              "Keep the directions of the training forces that carry a share 1 - this of the asymmetry energy at "
+              "s = 1 (0: keep all forces as they are).");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
@@ -86,6 +89,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->max_seconds = FLAGS_time_limit;
   options->tolerance = FLAGS_tolerance;
   options->precondition = FLAGS_precondition;
+  options->force_compression = FLAGS_force_compression;
   options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
@@ -93,6 +97,9 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
   if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
   if (!(FLAGS_time_limit >= 0)) return *error = "--time_limit must be non-negative", false;
+  if (!(FLAGS_force_compression >= 0 && FLAGS_force_compression < 1)) {
+    return *error = "--force_compression must be in [0, 1)", false;
+  }
   if (!(FLAGS_s_min > 0) || !(FLAGS_s_min <= FLAGS_s_max)) {
     return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " + std::to_string(FLAGS_s_min) +
                     " and " + std::to_string(FLAGS_s_max) + ")", false;
@@ -161,8 +168,9 @@ int main(int argc, char** argv) {
 
   StiffnessOptimizationResult result;
   if (!OptimizeStiffness(setup, options, &result, &error)) return Fail(error);
-  std::printf("training: %d forces in %.2f s (kernel residual %.1e); optimization: %d iterations in %.2f s\n",
-              static_cast<int>(result.training.F.cols()), result.training_seconds,
+  std::printf("training: %d forces, compressed to %d (share of F(1) kept %.7f), in %.2f s (kernel residual %.1e); "
+              "optimization: %d iterations in %.2f s\n", result.compression.num_before, result.compression.num_after,
+              result.compression.kept_share, result.training_seconds,
               result.training.max_kernel_residual, result.summary.iterations, result.optimization_seconds);
   std::printf("solver: %s\n", result.summary.message.c_str());
   if (!result.summary.success) std::fprintf(stderr, "warning: the solver stopped early; the best material found is kept\n");
@@ -179,7 +187,9 @@ int main(int argc, char** argv) {
   report["objective_history"] = result.summary.objective_history;
   report["solver"] = {{"name", FLAGS_solver}, {"message", result.summary.message},
                       {"success", result.summary.success}, {"factor_nnz", result.factor_nnz}};
-  report["training"] = {{"num_forces", result.training.F.cols()}, {"samples", FLAGS_samples},
+  report["training"] = {{"num_forces", result.compression.num_before},
+                        {"compressed_forces", result.compression.num_after},
+                        {"compression_kept_share", result.compression.kept_share}, {"samples", FLAGS_samples},
                         {"force_model", FLAGS_force_model}, {"train_on_loads", train_on_loads},
                         {"kernel_residual", result.training.max_kernel_residual},
                         {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),

@@ -175,6 +175,7 @@ def main():
         row = {"family": family, "scene": name, "nodes": r["scene"]["nodes"], "tets": r["scene"]["tets"],
                "rows_S": r["scene"]["rows_S_volume"], "kernel_dofs": r["scene"]["free_dofs"],
                "nnz_L": r["solver"]["factor_nnz"], "forces": r["training"]["num_forces"],
+               "compressed_forces": r["training"].get("compressed_forces", r["training"]["num_forces"]),
                "training_s": r["training_seconds"], "optimization_s": r["optimization_seconds"],
                "iterations": it, "max_iterations": int(max_iters), "evaluations": r["evaluations"],
                "capped": "yes" if it >= int(max_iters) else "no",
@@ -196,14 +197,14 @@ def main():
             row["l2_rel_%s_after" % k] = named_a[k]
         table.append(row)
     table.sort(key=lambda r: (r["family"], r["tets"]))
-    fields = ["family", "scene", "nodes", "tets", "rows_S", "kernel_dofs", "nnz_L", "forces", "training_s",
+    fields = ["family", "scene", "nodes", "tets", "rows_S", "kernel_dofs", "nnz_L", "forces", "compressed_forces", "training_s",
               "optimization_s", "iterations", "max_iterations", "capped", "evaluations", "s_per_iteration", "s_per_eval_est",
               "total_s", "wall_s", "peak_rss_mb", "factorization_s", "solve1_s", "solve40_s",
               "median_l2_rel_random_before", "median_l2_rel_random_after", "reduction_random", "solver_message"]
     write_csv(os.path.join(out, "table1.csv"), table, fields)
 
-    md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads, L-BFGS-B, "
-              "Gauss-Newton preconditioner)\n")
+    md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads compressed to the "
+              "directions that carry F(1), L-BFGS-B, Gauss-Newton preconditioner)\n")
     md.append("Only meshes up to 4k tets ran to convergence (cap 500, or 50 in quick mode); bigger ones "
               "ran with the small iteration cap in the `(cap)` column (20; fewer for the largest meshes): "
               "their optimization time is for those iterations, not to convergence; compare `s/iter` (optimization time / "
@@ -213,11 +214,12 @@ def main():
               "(mesh reading, setup, evaluations before and after) from `/usr/bin/time -v`.\n")
     md.append("`s/eval` = optimization time / (evaluations + 2): Initialize() and the preconditioner cost about "
               "two evaluations, which inflate `s/iter` when only a few iterations ran.\n")
-    md.append("| scene | vertices | tets | rows S | kernel | nnz(L) | training s | optimization s | iterations (cap) | evaluations | s/iter | s/eval | total s | wall s | peak RSS MB |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    md.append("| scene | vertices | tets | rows S | kernel | nnz(L) | forces (compressed) | training s | optimization s | iterations (cap) | evaluations | s/iter | s/eval | total s | wall s | peak RSS MB |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in table:
-        md.append("| %s | %d | %d | %d | %d | %.2gM | %.2f | %.2f | %d (%d) | %d | %.3f | %.3f | %.1f | %.1f | %.0f |" % (
-            r["scene"], r["nodes"], r["tets"], r["rows_S"], r["kernel_dofs"], r["nnz_L"] / 1e6, r["training_s"],
+        md.append("| %s | %d | %d | %d | %d | %.2gM | %d (%d) | %.2f | %.2f | %d (%d) | %d | %.3f | %.3f | %.1f | %.1f | %.0f |" % (
+            r["scene"], r["nodes"], r["tets"], r["rows_S"], r["kernel_dofs"], r["nnz_L"] / 1e6, r["forces"],
+            r["compressed_forces"], r["training_s"],
             r["optimization_s"], r["iterations"], r["max_iterations"], r["evaluations"], r["s_per_iteration"],
             r["s_per_eval_est"], r["total_s"],
             r["wall_s"], r["peak_rss_mb"]))

@@ -1,4 +1,5 @@
 # Sources of symmat/solver: bounded minimizers and the static optimization driver.
 target_sources(symmat PRIVATE
   bounded_lbfgs.cc
+  compress_training_forces.cc
   optimize_stiffness.cc)

@@ -118,9 +118,10 @@ struct TrainingGroup {
 };
 
 // Stacks the groups into one training set whose weights give each group its share of F(1).
+// responses: W^{1/2} S u_i(1) sqrt(w_i), rows of S by N.
 bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op,
                            const std::vector<TrainingGroup>& groups, TrainingForces* training,
-                           std::string* error) {
+                           Eigen::MatrixXd* responses, std::string* error) {
   int total = 0;
   for (const TrainingGroup& g : groups) total += static_cast<int>(g.F.cols());
   training->F.resize(setup.dofs().num_free(), total);
@@ -144,6 +145,7 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
     training->weights.segment(column, n) = w * (g.share / group_asymmetry);
     column += n;
   }
+  *responses = op.row_weights.cwiseSqrt().asDiagonal() * (op.S * U) * training->weights.cwiseSqrt().asDiagonal();
   return true;
 }
 
@@ -156,6 +158,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     msg << "bounds: need 0 < s_min <= s_max and s_max >= 1 (the start s = 1 must be feasible); got s_min = "
         << options.s_min << ", s_max = " << options.s_max;
     *error = msg.str();
+    return false;
+  }
+  if (!(options.force_compression >= 0 && options.force_compression < 1)) {
+    *error = "force_compression must be in [0, 1)";
     return false;
   }
   if (!(options.weight_reg >= 0)) {
@@ -188,7 +194,14 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   if (options.known_loads.cols() > 0) {
     groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(), options.known_share});
   }
-  if (!CombineTrainingGroups(setup, op, groups, &result->training, error)) return false;
+  Eigen::MatrixXd responses;
+  if (!CombineTrainingGroups(setup, op, groups, &result->training, &responses, error)) return false;
+  result->compression = ForceCompression{static_cast<int>(result->training.F.cols()),
+                                         static_cast<int>(result->training.F.cols()), 1.0};
+  if (options.force_compression > 0) {
+    result->compression = CompressTrainingForces(responses, options.force_compression, &result->training.F,
+                                                 &result->training.weights);
+  }
   result->training.eigenvalues = modes.eigenvalues;
   result->training.max_kernel_residual = modes.max_kernel_residual;
   result->training.num_dofs = modes.num_dofs;

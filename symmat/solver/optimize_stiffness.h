@@ -1,8 +1,9 @@
 // The static step of the method: per-element Young's modulus scales s in [s_min, s_max] that make
 // symmetric loads give symmetric displacements (METHOD.md sections 5 and 6).
 //
-//   1. training forces: the N lowest symmetric modes (ComputeTrainingForces), optionally with
-//      the scene's known loads appended;
+//   1. training forces: the N lowest symmetric modes (ComputeTrainingForces), the probe loads,
+//      optionally the scene's known loads, compressed to the directions that carry F(1)
+//      (CompressTrainingForces);
 //   2. minimize F(s)/F(1) + w_r R(s) over the box from s = 1, with either
 //      - kLbfgsb: L-BFGS-B on the scalar form with the Gauss-Newton diagonal preconditioner
 //        (any size), or
@@ -18,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "symmat/energy/training_forces.h"
+#include "symmat/solver/compress_training_forces.h"
 #include "symmat/scene/static_setup.h"
 #include "symmat/solver/bounded_lbfgs.h"
 
@@ -51,6 +53,9 @@ struct StiffnessOptimizationOptions {
   int lbfgs_memory = 10;     // L-BFGS correction pairs
   bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)
   int preconditioner_probes = 16;
+  // Keep only the directions of the training set that carry a share 1 - force_compression of
+  // F(1) (CompressTrainingForces); 0 keeps all (an exact rotation of the set).
+  double force_compression = 1e-6;
   // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4),
   // weighted like the probe loads, with their group's share known_share.
   Eigen::MatrixXd known_loads;
@@ -64,7 +69,8 @@ struct StiffnessOptimizationOptions {
 struct StiffnessOptimizationResult {
   Eigen::VectorXd s;  // #T scales
   SolverSummary summary;
-  TrainingForces training;
+  TrainingForces training;  // after compression
+  ForceCompression compression;
   double training_seconds = 0;
   double optimization_seconds = 0;
   double final_asymmetry = 0;  // F(s)/F(1) at the result
