@@ -32,7 +32,8 @@ struct TrainingForceOptions {
 
 struct TrainingForces {
   Eigen::MatrixXd F;            // num_free by N forces (free dofs)
-  Eigen::VectorXd weights;      // N weights 1 / lambda_i
+  Eigen::VectorXd weights;      // N weights: 1 / lambda_i here; OptimizeStiffness's combined set
+                                // has the group weights, ones after compression
   Eigen::VectorXd eigenvalues;  // N eigenvalues lambda_i, increasing
   double max_kernel_residual = 0;
   int num_dofs = 0;  // dofs the eigenproblem lived on (free dofs touched by S)
