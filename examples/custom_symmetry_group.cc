@@ -63,12 +63,8 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> names = SymmetricLoadNames(mesh, group);
   names.push_back("random:1");
-  Eigen::MatrixXd loads(3 * mesh.num_nodes(), names.size());
-  for (size_t j = 0; j < names.size(); ++j) {
-    SymmetricLoad load;
-    if (!MakeSymmetricLoad(names[j], mesh, group, &load, &error)) return Fail(error);
-    loads.col(j) = DiscretizeLoad(mesh, load.density, setup->nodal_volumes());
-  }
+  Eigen::MatrixXd loads;
+  if (!DiscretizeNamedLoads(names, mesh, group, setup->nodal_volumes(), &loads, &error)) return Fail(error);
 
   StiffnessOptimizationOptions options;
   options.max_iterations = FLAGS_max_iterations;

@@ -349,33 +349,27 @@ def main():
             return k[key] if isinstance(k.get(key), float) else float("nan")
         return number("wall_seconds"), number("run_l2_rel")
     se = []
-    cub = [r for r in table if r["family"] == "cuboid"]
-    for r in cub:
-        named = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
-        dyn_s, dyn_l2 = dynamic(r["scene"] + ".dyn")
-        se.append({"kind": "refined (s = 1)", "scene": r["scene"], "tets": r["tets"],
-                   "static_solve_s": r["factorization_s"] + r["solve1_s"],
-                   "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
-                   "median_l2_rel_random": r["median_l2_rel_random_before"],
+    def add_row(kind, scene, tets, static_s, dynamic_tag, median_random, named):
+        dyn_s, dyn_l2 = dynamic(dynamic_tag)
+        se.append({"kind": kind, "scene": scene, "tets": tets, "static_solve_s": static_s,
+                   "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2, "median_l2_rel_random": median_random,
                    "geomean_l2_rel_named": geomean(list(named.values()))})
+    for r in (r for r in table if r["family"] == "cuboid"):
+        static_s = r["factorization_s"] + r["solve1_s"]
+        named_b = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
+        add_row("refined (s = 1)", r["scene"], r["tets"], static_s, r["scene"] + ".dyn",
+                r["median_l2_rel_random_before"], named_b)
         if r["max_iterations"] > 20:  # the coarse meshes, optimized to convergence (or to the cap of 500 / 50)
             named_a = {k[7:-6]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_after")}
-            dyn_s, dyn_l2 = dynamic(r["scene"] + ".dynopt")
-            se.append({"kind": "optimized", "scene": r["scene"], "tets": r["tets"],
-                       "static_solve_s": r["factorization_s"] + r["solve1_s"],
-                       "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
-                       "median_l2_rel_random": r["median_l2_rel_random_after"],
-                       "geomean_l2_rel_named": geomean(list(named_a.values()))})
+            add_row("optimized", r["scene"], r["tets"], static_s, r["scene"] + ".dynopt",
+                    r["median_l2_rel_random_after"], named_a)
     mr = os.path.join(rep, "mirror_runs.txt")
     for name in (open(mr).read().split() if os.path.exists(mr) else []):
         ev = json.load(open(os.path.join(rep, name + ".eval.json")))
-        s = read_kv(os.path.join(rep, name + ".solve.txt"))
+        k = read_kv(os.path.join(rep, name + ".solve.txt"))
         named, rand = load_metrics(ev["loads"], None)
-        dyn_s, dyn_l2 = dynamic(name + ".dyn")
-        se.append({"kind": "mirrored (exactly symmetric)", "scene": name, "tets": ev["scene"]["tets"],
-                   "static_solve_s": s["factorization_seconds"] + s["solve1_seconds"],
-                   "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2,
-                   "median_l2_rel_random": median(rand), "geomean_l2_rel_named": geomean(list(named.values()))})
+        add_row("mirrored (exactly symmetric)", name, ev["scene"]["tets"],
+                k["factorization_seconds"] + k["solve1_seconds"], name + ".dyn", median(rand), named)
     write_csv(os.path.join(out, "speed_error.csv"), se,
               ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_s", "median_l2_rel_random",
                "geomean_l2_rel_named", "dynamic_run_l2_rel"])

@@ -212,14 +212,9 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::ve
 
 bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
                 std::string* error) {
-  loads->resize(3 * scene.mesh.num_nodes(), names.size());
-  for (size_t j = 0; j < names.size(); ++j) {
-    SymmetricLoad load;
-    if (!MakeSymmetricLoad(names[j], scene.mesh, *scene.group, &load, error)) {
-      *error = "--load: " + *error;
-      return false;
-    }
-    loads->col(j) = DiscretizeLoad(scene.mesh, load.density, scene.setup->nodal_volumes());
+  if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(), loads, error)) {
+    *error = "--load: " + *error;
+    return false;
   }
   return true;
 }

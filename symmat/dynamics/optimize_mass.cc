@@ -42,18 +42,6 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
   return error->empty();
 }
 
-// Nodal forces (3 #V by names) of named symmetric loads.
-bool MakeLoads(const StaticSetup& setup, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
-               std::string* error) {
-  loads->resize(3 * setup.mesh().num_nodes(), static_cast<Eigen::Index>(names.size()));
-  for (size_t j = 0; j < names.size(); ++j) {
-    SymmetricLoad load;
-    if (!MakeSymmetricLoad(names[j], setup.mesh(), setup.group(), &load, error)) return false;
-    loads->col(static_cast<Eigen::Index>(j)) = DiscretizeLoad(setup.mesh(), load.density, setup.nodal_volumes());
-  }
-  return true;
-}
-
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -67,7 +55,10 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassPar
   for (int k = 0; k < n; ++k) result->validation_loads.push_back("random:" + std::to_string(501 + k));
   for (int k = 0; k < n; ++k) result->validation_loads.push_back("bump:" + std::to_string(501 + k));
   Eigen::MatrixXd loads;
-  if (!MakeLoads(setup, result->validation_loads, &loads, error)) return false;
+  if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(), setup.nodal_volumes(), &loads,
+                            error)) {
+    return false;
+  }
   constexpr int kFrequencies = 5;
   MassStateReport reference;
   if (!ReportMassState(setup, s, Eigen::VectorXd::Ones(setup.mesh().num_nodes()), options.time_step, loads,
@@ -121,7 +112,10 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const Mass
   for (int k = 0; k < options.num_bump_loads; ++k)
     result->training_loads.push_back("bump:" + std::to_string(options.first_seed + k));
   Eigen::MatrixXd loads;
-  if (!MakeLoads(setup, result->training_loads, &loads, error)) return false;
+  if (!DiscretizeNamedLoads(result->training_loads, setup.mesh(), setup.group(), setup.nodal_volumes(), &loads,
+                            error)) {
+    return false;
+  }
 
   RestAccelerationSystem system(setup, s, options.time_step);
   if (!system.Initialize(error)) return false;

@@ -183,12 +183,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   // so that its share of F(1) is its `share`.
   std::vector<TrainingGroup> groups = {{"modes", modes.F, modes.weights, 1.0}};
   if (options.num_probe_loads > 0) {
-    Eigen::MatrixXd probes(3 * setup.mesh().num_nodes(), options.num_probe_loads);
-    for (int j = 0; j < options.num_probe_loads; ++j) {
-      SymmetricLoad load;
-      if (!MakeSymmetricLoad("bump:" + std::to_string(j + 1), setup.mesh(), setup.group(), &load, error)) return false;
-      probes.col(j) = DiscretizeLoad(setup.mesh(), load.density, setup.nodal_volumes());
-    }
+    std::vector<std::string> names;
+    for (int j = 1; j <= options.num_probe_loads; ++j) names.push_back("bump:" + std::to_string(j));
+    Eigen::MatrixXd probes;
+    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(), &probes, error)) return false;
     groups.push_back({"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
   }
   if (options.known_loads.cols() > 0) {

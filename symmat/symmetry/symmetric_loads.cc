@@ -143,6 +143,17 @@ bool ParseSeed(const std::string& text, unsigned* seed) {
 
 }  // namespace
 
+bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh, const SymmetryGroup& group,
+                          const Eigen::VectorXd& nodal_volumes, Eigen::MatrixXd* loads, std::string* error) {
+  loads->resize(3 * mesh.num_nodes(), static_cast<Eigen::Index>(names.size()));
+  for (size_t j = 0; j < names.size(); ++j) {
+    SymmetricLoad load;
+    if (!MakeSymmetricLoad(names[j], mesh, group, &load, error)) return false;
+    loads->col(static_cast<Eigen::Index>(j)) = DiscretizeLoad(mesh, load.density, nodal_volumes);
+  }
+  return true;
+}
+
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
                                const Eigen::VectorXd& nodal_volumes) {
   Eigen::VectorXd f(3 * mesh.num_nodes());

@@ -50,6 +50,11 @@ std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
                                const Eigen::VectorXd& nodal_volumes);
 
+// The nodal forces of named loads, one column each (3 #V by names.size()): MakeSymmetricLoad then
+// DiscretizeLoad. False with the message of the first name that fails.
+bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh, const SymmetryGroup& group,
+                          const Eigen::VectorXd& nodal_volumes, Eigen::MatrixXd* loads, std::string* error);
+
 // Largest |b(g x) - T b(x)| over the mesh nodes relative to the largest |b|.
 double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group, const LoadDensity& density);
 

@@ -140,6 +140,22 @@ TEST(DiscretizeLoad, MultipliesTheDensityByTheNodalVolume) {
   EXPECT_NEAR(g.sum(), -TetVolumes(mesh).sum(), 1e-12);
 }
 
+TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOne) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  Eigen::MatrixXd loads;
+  std::string error;
+  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3"}, mesh, mirror, volumes, &loads, &error)) << error;
+  ASSERT_EQ(loads.rows(), 3 * mesh.num_nodes());
+  ASSERT_EQ(loads.cols(), 2);
+  SymmetricLoad random3;
+  ASSERT_TRUE(MakeSymmetricLoad("random:3", mesh, mirror, &random3, &error));
+  EXPECT_EQ(loads.col(1), DiscretizeLoad(mesh, random3.density, volumes));
+  EXPECT_FALSE(DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, &loads, &error));
+  EXPECT_TRUE(HasText(error, "spin")) << error;
+}
+
 TEST(MakeSymmetricLoad, PutsTheEndLoadsOnlyOnTheOuterQuarter) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
