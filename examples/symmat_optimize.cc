@@ -12,6 +12,7 @@
 //   symmat_optimize --solver=trust_region --scene=scenes/cuboid_1k.json
 #include <algorithm>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "examples/cli/scene_flags.h"
 #include "examples/cli/mass_step.h"
 #include "symmat/solver/optimize_stiffness.h"
+#include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
 DEFINE_double(weight_reg, 0.1, "Weight w_r of the regularizer R(s) = sum vol_e (s_e - 1)^2 / V.");
@@ -42,6 +44,10 @@ DEFINE_string(force_model, "density",
               "nodal (mode used as nodal forces, as in the paper).");
 DEFINE_int32(num_probe_loads, 30, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
+DEFINE_string(guard_loads, "",
+              "Loads that must not get more asymmetric than at s = 1, comma-separated load names (e.g. outward, "
+              "band:6, tip:3); a hinge penalty keeps them (lbfgsb). Empty: none.");
+DEFINE_double(guard_weight, 1.0, "Weight of the hinge penalty on the guard loads.");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_double(force_compression, 1e-6,
               "Keep the directions of the training forces that carry a share 1 - this of the asymmetry energy at "
@@ -62,6 +68,12 @@ DEFINE_double(r_min, 0.2, "Lower bound of the mass scale.");
 DEFINE_double(r_max, 5.0, "Upper bound of the mass scale.");
 DEFINE_double(mass_weight_fidelity, 30.0, "Weight of the fidelity to the unscaled training accelerations.");
 DEFINE_double(mass_weight_reg, 0.1, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
+DEFINE_double(mass_weight_hinge, 100.0, "Weight of the penalty on training loads whose asymmetry grows.");
+DEFINE_bool(mass_band_loads, true, "Also train the mass step on the band loads (band:0...band:8).");
+DEFINE_string(mass_samples, "boundary",
+              "Where the mass step samples the acceleration asymmetry. Options are: boundary (the boundary nodes of "
+              "the fundamental domain, as the reports), volume (all its nodes).");
+DEFINE_int32(mass_safeguard_steps, 10, "Safeguard of the mass step: the steps t = k / this that it tries.");
 DEFINE_int32(mass_random_loads, 40, "Training loads random:1... (must stay below the held-out 1001).");
 DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
 DEFINE_int32(mass_validation_loads, 10,
@@ -93,6 +105,13 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
+  options->guard_weight = FLAGS_guard_weight;
+  if (!(FLAGS_guard_weight >= 0)) return *error = "--guard_weight must be non-negative", false;
+  options->guard_loads.clear();
+  std::stringstream guard_list(FLAGS_guard_loads);
+  for (std::string name; std::getline(guard_list, name, ',');) {
+    if (!name.empty()) options->guard_loads.push_back(name);
+  }
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
   if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
@@ -131,6 +150,11 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
+  // Mass-step flags, checked before the static step runs.
+  if (FLAGS_mass_samples != "boundary" && FLAGS_mass_samples != "volume") {
+    return *error = "--mass_samples: expected boundary or volume, got '" + FLAGS_mass_samples + "'", false;
+  }
+  if (FLAGS_mass_safeguard_steps < 1) return *error = "--mass_safeguard_steps must be at least 1", false;
   return true;
 }
 
@@ -177,6 +201,9 @@ int main(int argc, char** argv) {
   std::printf("objective %.4e -> %.4e (asymmetry F/F(1) = %.4e, R = %.4e); s in [%.4f, %.4f]\n",
               result.summary.initial_objective, result.summary.final_objective, result.final_asymmetry,
               result.final_regularizer, result.s.minCoeff(), result.s.maxCoeff());
+  for (size_t j = 0; j < options.guard_loads.size(); ++j) {
+    std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", options.guard_loads[j].c_str(), result.guard_ratios[j]);
+  }
   if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
 
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}};
@@ -187,6 +214,7 @@ int main(int argc, char** argv) {
   report["objective_history"] = result.summary.objective_history;
   report["solver"] = {{"name", FLAGS_solver}, {"message", result.summary.message},
                       {"success", result.summary.success}, {"factor_nnz", result.factor_nnz}};
+  report["guard_loads"] = options.guard_loads;
   report["training"] = {{"num_forces", result.compression.num_before},
                         {"compressed_forces", result.compression.num_after},
                         {"compression_kept_share", result.compression.kept_share}, {"samples", FLAGS_samples},
@@ -205,7 +233,9 @@ int main(int argc, char** argv) {
     if (j >= num_named) held_out_ratios.push_back(ratio);
     std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e\n", names[j].c_str(), before[j].boundary.l2_rel,
                 after[j].boundary.l2_rel, ratio, before[j].boundary.mean_rel, after[j].boundary.mean_rel);
-    report["loads"][names[j]] = {{"held_out", j >= num_named || !train_on_loads},
+    const bool guarded = std::find(options.guard_loads.begin(), options.guard_loads.end(), names[j]) !=
+                         options.guard_loads.end();
+    report["loads"][names[j]] = {{"held_out", (j >= num_named || !train_on_loads) && !guarded},
                                  {"before", cli::EvaluationToJson(before[j])},
                                  {"after", cli::EvaluationToJson(after[j])},
                                  {"l2_rel_reduction", ratio}};
@@ -237,6 +267,10 @@ int main(int argc, char** argv) {
     mass_options.r_max = FLAGS_r_max;
     mass_options.weight_fidelity = FLAGS_mass_weight_fidelity;
     mass_options.weight_reg = FLAGS_mass_weight_reg;
+    mass_options.weight_hinge = FLAGS_mass_weight_hinge;
+    mass_options.band_loads = FLAGS_mass_band_loads;
+    mass_options.num_safeguard_steps = FLAGS_mass_safeguard_steps;
+    mass_options.samples = FLAGS_mass_samples == "volume" ? SampleSet::kAllNodes : SampleSet::kBoundaryNodes;
     mass_options.num_random_loads = FLAGS_mass_random_loads;
     mass_options.num_bump_loads = FLAGS_mass_bump_loads;
     mass_options.max_iterations = FLAGS_mass_max_iterations;

@@ -18,7 +18,7 @@ if [[ $mode == static ]]; then
   flags=()
   summarize=benchmarks/acceptance/summarize.py
 else
-  scenes=(cuboid_1k cuboid_graded_5k cross_2k fan_2k fan5_3k bird_2k)
+  scenes=(cuboid_1k cuboid_graded_5k cross_2k fan_2k fan5_3k bird_2k star3_graded_2k)
   flags=(--optimize_mass)
   summarize=benchmarks/acceptance/summarize_mass.py
 fi

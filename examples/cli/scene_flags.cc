@@ -30,7 +30,8 @@ DEFINE_double(youngs_modulus, 1e4, "Young's modulus E of the unscaled material."
 DEFINE_double(poisson_ratio, 0.3, "Poisson's ratio nu.");
 DEFINE_double(density, 1.0, "Mass density (lumped mass).");
 DEFINE_string(load, "scene",
-              "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED; "
+              "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, bump:SEED, "
+              "tip:SEED, band:K (symmat/symmetry/symmetric_loads.h); "
               "'all' for every named load symmetric under the group; 'scene' for the scene's loads.");
 DEFINE_string(material, "", ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");

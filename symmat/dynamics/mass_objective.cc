@@ -9,16 +9,17 @@ namespace symmat {
 MassObjective::MassObjective(RestAccelerationSystem* system, const MassParameterization* parameterization,
                              const Eigen::SparseMatrix<double>& S_free, const Eigen::VectorXd& row_weights,
                              const Eigen::MatrixXd& loads, const Eigen::VectorXd& dof_volumes,
-                             double weight_fidelity, double weight_reg)
+                             double weight_fidelity, double weight_reg, double weight_hinge)
     : system_(system), parameterization_(parameterization), S_(S_free), St_(S_free.transpose()),
       row_weights_(row_weights), dof_volumes_(dof_volumes), F_(loads), weight_fidelity_(weight_fidelity),
-      weight_reg_(weight_reg) {
+      weight_reg_(weight_reg), weight_hinge_(weight_hinge) {
   CHECK(system != nullptr && parameterization != nullptr);
   CHECK_EQ(S_.cols(), F_.rows());
   CHECK_EQ(dof_volumes_.size(), F_.rows());
   CHECK_EQ(row_weights_.size(), S_.rows());
   CHECK_GE(weight_fidelity, 0);
   CHECK_GE(weight_reg, 0);
+  CHECK_GE(weight_hinge, 0);
   CHECK_GT(F_.cols(), 0);
 }
 
@@ -32,7 +33,12 @@ bool MassObjective::Initialize(std::string* error) {
   }
   load_weights_ = norms0_.cwiseInverse();
   const Eigen::MatrixXd SA = S_ * A0_;
-  reference_ = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().dot(load_weights_);
+  asymmetry0_ = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().transpose();
+  reference_ = asymmetry0_.dot(load_weights_);
+  if (weight_hinge_ > 0 && !(asymmetry0_.array() > 0).all()) {
+    *error = "a training load gives no acceleration asymmetry at r = 1 (needed by the hinge term)";
+    return false;
+  }
   if (!(reference_ > 0) || !std::isfinite(reference_)) {
     *error = "the training loads give no acceleration asymmetry at r = 1";
     return false;
@@ -50,20 +56,27 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   const Eigen::MatrixXd SA = S_ * A;
   const Eigen::MatrixXd D = A - A0_;
   MassObjectiveTerms t;
-  t.asymmetry = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().dot(load_weights_) / reference_;
+  const Eigen::VectorXd asymmetry = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().transpose();
+  t.asymmetry = asymmetry.dot(load_weights_) / reference_;
+  // Excess of each load's asymmetry over its value at r = 1 (zero where it did not grow).
+  Eigen::VectorXd excess = Eigen::VectorXd::Zero(F_.cols());
+  if (weight_hinge_ > 0) excess = (asymmetry.cwiseQuotient(asymmetry0_).array() - 1).cwiseMax(0).matrix();
+  t.hinge = excess.squaredNorm() / L;
   t.fidelity = (dof_volumes_.asDiagonal() * D.cwiseAbs2()).colwise().sum().dot(load_weights_) / L;
   const Eigen::VectorXd& m = system_->lumped_mass();
   const double m_free = parameterization_->reference_free_mass();
   for (int n : parameterization_->free_nodes()) t.regularizer += m[n] * (r[n] - 1) * (r[n] - 1) / m_free;
-  *value = t.asymmetry + weight_fidelity_ * t.fidelity + weight_reg_ * t.regularizer;
+  *value = t.asymmetry + weight_fidelity_ * t.fidelity + weight_reg_ * t.regularizer + weight_hinge_ * t.hinge;
   if (terms != nullptr) *terms = t;
   if (!std::isfinite(*value)) {
     *error = "the mass objective is not finite";
     return false;
   }
   if (gradient == nullptr) return true;
+  Eigen::VectorXd c = load_weights_ / reference_;
+  if (weight_hinge_ > 0) c += (2 * weight_hinge_ / L) * excess.cwiseQuotient(asymmetry0_);
   const Eigen::MatrixXd rhs =
-      St_ * (row_weights_.asDiagonal() * SA * (load_weights_ / reference_).asDiagonal()) +
+      St_ * (row_weights_.asDiagonal() * SA * c.asDiagonal()) +
       dof_volumes_.asDiagonal() * D * (load_weights_ * (weight_fidelity_ / L)).asDiagonal();
   Eigen::MatrixXd Lambda;
   if (!system_->Solve(rhs, &Lambda, error)) return false;

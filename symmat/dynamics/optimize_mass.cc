@@ -26,7 +26,7 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
   if (!(o.time_step > 0)) msg << "the time step must be positive (got " << o.time_step << ")";
   else if (!(o.r_min > 0) || !(o.r_min <= 1) || !(o.r_max >= 1))
     msg << "mass bounds need 0 < r_min <= 1 <= r_max (got " << o.r_min << ", " << o.r_max << ")";
-  else if (o.weight_fidelity < 0 || o.weight_reg < 0) msg << "weights must be non-negative";
+  else if (o.weight_fidelity < 0 || o.weight_reg < 0 || o.weight_hinge < 0) msg << "weights must be non-negative";
   else if (o.num_random_loads < 0 || o.num_bump_loads < 0 || o.num_random_loads + o.num_bump_loads < 1)
     msg << "need at least one training load";
   else if (o.first_seed < 0 || o.first_seed + o.num_random_loads > 1001)
@@ -36,6 +36,7 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
   else if (o.num_validation_loads < 0 || o.num_validation_loads > 400)
     msg << "num_validation_loads must be in [0, 400] (got " << o.num_validation_loads << ")";
   else if (!(o.min_validation_ratio > 0)) msg << "min_validation_ratio must be positive";
+  else if (o.num_safeguard_steps < 1) msg << "num_safeguard_steps must be at least 1";
   else if (o.first_seed + std::max(o.num_random_loads, o.num_bump_loads) > 501)
     msg << "training seeds reach the validation loads (seed 501 and up)";
   *error = msg.str();
@@ -66,7 +67,9 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassPar
     return false;
   }
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(q.size());
-  for (const double t : {1.0, 0.75, 0.5, 0.25}) {
+  const int steps = options.num_safeguard_steps;
+  for (int step = steps; step >= 1; --step) {
+    const double t = static_cast<double>(step) / steps;
     const Eigen::VectorXd r = parameterization.MassScale(ones + t * (q - ones));
     MassStateReport state;
     if (!ReportMassState(setup, s, r, options.time_step, loads, kFrequencies, &state, error)) return false;
@@ -111,6 +114,9 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const Mass
     result->training_loads.push_back("random:" + std::to_string(options.first_seed + k));
   for (int k = 0; k < options.num_bump_loads; ++k)
     result->training_loads.push_back("bump:" + std::to_string(options.first_seed + k));
+  if (options.band_loads) {
+    for (const std::string& name : BandLoadNames(setup.mesh(), setup.group())) result->training_loads.push_back(name);
+  }
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->training_loads, setup.mesh(), setup.group(), setup.nodal_volumes(), &loads,
                             error)) {
@@ -120,10 +126,11 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const Mass
   RestAccelerationSystem system(setup, s, options.time_step);
   if (!system.Initialize(error)) return false;
   const MassParameterization parameterization(system.lumped_mass(), setup.node_is_fixed());
-  const AsymmetryOperator& op = setup.volume_operator();
+  const AsymmetryOperator& op =
+      options.samples == SampleSet::kBoundaryNodes ? setup.boundary_operator() : setup.volume_operator();
   MassObjective objective(&system, &parameterization, FreeColumns(op.S, setup.dofs()), op.row_weights,
                           RestrictRows(setup.dofs(), loads), setup.FreeDofVolumes(), options.weight_fidelity,
-                          options.weight_reg);
+                          options.weight_reg, options.weight_hinge);
   if (!objective.Initialize(error)) return false;
 
   Eigen::VectorXd q = Eigen::VectorXd::Ones(parameterization.num_parameters());

@@ -3,10 +3,12 @@
 // fixed.
 //
 //   1. training loads: smooth symmetric body-force densities, discretized consistently
-//      (random:K quadratic polynomials and bump:K Gaussian bumps, K = 1, 2, ...; the held-out
-//      loads of symmat_optimize are random:1001-1020, and training seeds may not reach them);
-//   2. minimize the MassObjective (asymmetry + fidelity + regularizer) with bounded L-BFGS-B over
-//      q in [r_min, r_max], from q = 1, with the free-node mass kept exactly by normalization;
+//      (random:K quadratic polynomials, bump:K Gaussian bumps, K = 1, 2, ..., and the band loads;
+//      the held-out loads of symmat_optimize are random:1001-1020, and training seeds may not
+//      reach them);
+//   2. minimize the MassObjective (asymmetry + fidelity + regularizer + hinge) with bounded
+//      L-BFGS-B over q in [r_min, r_max], from q = 1, with the free-node mass kept exactly by
+//      normalization;
 //   3. step back towards r = 1 as far as validation loads (other seeds) need, so that r does no
 //      harm: no validation load worse, eigenfrequencies and the size of a kept.
 //
@@ -24,6 +26,7 @@
 #include "symmat/dynamics/mass_objective.h"
 #include "symmat/scene/static_setup.h"
 #include "symmat/solver/bounded_lbfgs.h"
+#include "symmat/symmetry/asymmetry_operator.h"
 
 namespace symmat {
 
@@ -33,15 +36,20 @@ struct MassOptimizationOptions {
   double r_max = 5.0;
   double weight_fidelity = 30.0;  // w_f
   double weight_reg = 0.1;       // w_r
+  double weight_hinge = 100.0;   // w_h: no training load worse (MassObjective's P)
   int num_random_loads = 40;     // random:first_seed ... (must stay below the held-out 1001)
   int num_bump_loads = 20;       // bump:first_seed ...
   int first_seed = 1;
+  bool band_loads = true;        // also train on the band loads (BandLoadNames)
+  // Where the asymmetry of the training accelerations is sampled: the boundary nodes of
+  // Omega_1, where the reports measure it, or all its nodes (BUILD_NOTES.md, "Mass step").
+  SampleSet samples = SampleSet::kBoundaryNodes;
   int max_iterations = 200;
   double tolerance = 1e-7;
   bool progress = true;  // one line per iteration on stderr
   // Safeguard on validation loads that neither training nor the held-out set uses
   // (random:501... and bump:501..., num_validation_loads of each; 0: no safeguard). The result is
-  // r(t) = MassScale(1 + t (q - 1)) for the largest t in {1, 3/4, 1/2, 1/4, 0} at which every
+  // r(t) = MassScale(1 + t (q - 1)) for the largest t = k / num_safeguard_steps (k = n ... 0) at which every
   // validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least min_validation_ratio (1: no
   // load's acceleration asymmetry grows), the five lowest eigenfrequencies move by at
   // most max_frequency_change and the largest |a| by at most max_acceleration_change (relative);
@@ -50,6 +58,7 @@ struct MassOptimizationOptions {
   double min_validation_ratio = 1.0;
   double max_frequency_change = 0.015;
   double max_acceleration_change = 0.02;
+  int num_safeguard_steps = 10;
 };
 
 struct MassOptimizationResult {

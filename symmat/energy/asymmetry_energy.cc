@@ -4,6 +4,8 @@
 #include <random>
 #include <sstream>
 
+#include <glog/logging.h>
+
 namespace symmat {
 namespace {
 
@@ -26,12 +28,21 @@ AsymmetryEnergy::AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* 
                                  const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
                                  const Eigen::VectorXd& weights)
     : assembler_(assembler), S_(S_free), St_(S_free.transpose()), row_weights_(row_weights),
-      F_(forces), weights_(weights), gather_(mesh, *assembler) {
+      F_(forces), num_forces_(forces.cols()), weights_(weights), gather_(mesh, *assembler) {
   const DofMap& dofs = assembler_->dofs();
   element_dofs_.resize(mesh.num_tets());
   for (int e = 0; e < mesh.num_tets(); ++e)
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 3; ++c) element_dofs_[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
+}
+
+void AsymmetryEnergy::SetGuardLoads(const Eigen::MatrixXd& guards, double weight) {
+  CHECK_EQ(guards.rows(), F_.rows());
+  CHECK_GE(weight, 0);
+  F_.conservativeResize(Eigen::NoChange, num_forces_ + guards.cols());
+  F_.rightCols(guards.cols()) = guards;
+  guard_weight_ = weight;
+  reference_ = 0;  // Initialize() again
 }
 
 bool AsymmetryEnergy::Initialize(std::string* error) {
@@ -40,6 +51,11 @@ bool AsymmetryEnergy::Initialize(std::string* error) {
   if (!cholesky_.Analyze(K_, error)) return false;
   if (!SolveDisplacements(ones, error)) return false;
   reference_ = UnnormalizedValue();
+  guard_reference_ = GuardAsymmetries();
+  if (!(guard_reference_.array() > 0).all()) {
+    *error = "a guard load gives no asymmetry at s = 1";
+    return false;
+  }
   if (!(reference_ > 0) || !std::isfinite(reference_)) {
     std::ostringstream msg;
     msg << "the training forces give no asymmetry at s = 1 (F(1) = " << reference_
@@ -59,21 +75,40 @@ bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* 
 }
 
 double AsymmetryEnergy::UnnormalizedValue() const {
-  return (row_weights_.asDiagonal() * SU_.cwiseAbs2()).colwise().sum().dot(weights_);
+  return (row_weights_.asDiagonal() * SU_.leftCols(num_forces_).cwiseAbs2()).colwise().sum().dot(weights_);
+}
+
+Eigen::VectorXd AsymmetryEnergy::GuardAsymmetries() const {
+  return (row_weights_.asDiagonal() * SU_.rightCols(F_.cols() - num_forces_).cwiseAbs2()).colwise().sum().transpose();
 }
 
 bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient,
                                std::string* error) {
   if (!SolveDisplacements(s, error)) return false;
   *value = UnnormalizedValue() / reference_;
+  const Eigen::Index num_guards = F_.cols() - num_forces_;
+  Eigen::VectorXd excess;  // max(0, A_j(s) / A_j(1) - 1)
+  if (num_guards > 0) {
+    guard_ratios_ = GuardAsymmetries().cwiseQuotient(guard_reference_);
+    excess = (guard_ratios_.array() - 1).cwiseMax(0).matrix();
+    guard_penalty_ = excess.squaredNorm() / num_guards;
+    *value += guard_weight_ * guard_penalty_;
+  }
   if (!std::isfinite(*value)) {
     *error = "the asymmetry energy is not finite";
     return false;
   }
   if (gradient == nullptr) return true;
-  // Adjoints: K lambda_i = S^T W S u_i, weighted by w_i up front.
+  // Adjoints: K lambda_i = S^T W S u_i, weighted up front by w_i for the forces and, for the
+  // guards, by F(1) d(w_g P)/dA_j = F(1) 2 w_g excess_j / (L A_j(1)), so that one gather with
+  // the factor -2 / F(1) below gives the whole gradient.
+  Eigen::VectorXd c(F_.cols());
+  c.head(num_forces_) = weights_;
+  if (num_guards > 0) {
+    c.tail(num_guards) = (reference_ * 2 * guard_weight_ / num_guards) * excess.cwiseQuotient(guard_reference_);
+  }
   Eigen::MatrixXd L;
-  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * weights_.asDiagonal()), &L, error)) return false;
+  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * c.asDiagonal()), &L, error)) return false;
   // dF/ds_e = -2 / F(1) sum_i lambda_{i,e}^T K_e u_{i,e} (the weights are in lambda).
   gather_.Gather(U_.transpose(), L.transpose(), gradient);
   *gradient *= -2.0 / reference_;
@@ -94,7 +129,7 @@ bool AsymmetryEnergy::GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_prob
   if (!cholesky_.Solve(St_ * (row_weights_.cwiseSqrt().asDiagonal() * V), &Y, error)) return false;
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
   diagonal->resize(element_dofs_.size());
-  const Eigen::MatrixXd Ut = U_.transpose(), Yt = Y.transpose();
+  const Eigen::MatrixXd Ut = U_.leftCols(num_forces_).transpose(), Yt = Y.transpose();
 #pragma omp parallel
   {
     Eigen::MatrixXd Ue(Ut.rows(), 12), Ye(Yt.rows(), 12);
@@ -113,11 +148,11 @@ bool AsymmetryEnergy::GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_prob
 bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residuals,
                                         double* jacobian, std::string* error) {
   if (!SolveDisplacements(s, error)) return false;
-  const int rows = static_cast<int>(S_.rows()), N = static_cast<int>(F_.cols());
+  const int rows = static_cast<int>(S_.rows()), N = static_cast<int>(num_forces_);
   const int num_tets = static_cast<int>(element_dofs_.size());
   const Eigen::VectorXd sqrt_w = row_weights_.cwiseSqrt();
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
-  Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) = sqrt_w.asDiagonal() * SU_ * c.asDiagonal();
+  Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) = sqrt_w.asDiagonal() * SU_.leftCols(N) * c.asDiagonal();
   if (jacobian == nullptr) return true;
   // B = K^{-1} S^T W^{1/2}: one solve per row of S.
   Eigen::MatrixXd B;
@@ -126,7 +161,7 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   // (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
   Eigen::Map<Eigen::MatrixXd> J(
       jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
-  const Eigen::MatrixXd Ut = U_.transpose(), Bt = B.transpose();
+  const Eigen::MatrixXd Ut = U_.leftCols(N).transpose(), Bt = B.transpose();
 #pragma omp parallel
   {
     Eigen::MatrixXd Ue(Ut.rows(), 12), Be(Bt.rows(), 12);

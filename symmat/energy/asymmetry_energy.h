@@ -34,15 +34,27 @@ class AsymmetryEnergy {
                   const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
                   const Eigen::VectorXd& weights);
 
+  // Optional, before Initialize(): guard loads (num_free by L), none of which may get more
+  // asymmetric than at s = 1. Evaluate() then adds the hinge penalty
+  //
+  //   w_g P(s),   P(s) = (1/L) sum_j max(0, A_j(s) / A_j(1) - 1)^2,   A_j = |W^{1/2} S u_j|^2,
+  //
+  // because F is a sum and lets a gain on most loads pay for a loss on a few: the loads that
+  // carry little of F(1) (the stretch of an arm against its bending) are the ones that lose.
+  // The guards share the factorization and the block solves with the forces. The residual form
+  // (EvaluateResiduals) leaves them out.
+  void SetGuardLoads(const Eigen::MatrixXd& guards, double weight);
+
   // Must succeed once before Evaluate(): symbolic analysis and F(1).
   bool Initialize(std::string* error);
 
-  // value = F(s) / F(1); gradient (if not null) = its derivative, #T entries. False with a
-  // message when K(s) is not positive definite or a value is not finite.
+  // value = F(s) / F(1) (+ w_g P(s) with guard loads); gradient (if not null) = its derivative,
+  // #T entries. False with a message when K(s) is not positive definite or a value is not finite.
   bool Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient, std::string* error);
 
-  // Displacements U (num_free by N) of the last Evaluate().
-  const Eigen::MatrixXd& displacements() const { return U_; }
+  // P(s) of the last Evaluate() (0 without guard loads) and the guards' A_j(s) / A_j(1).
+  double last_guard_penalty() const { return guard_penalty_; }
+  const Eigen::VectorXd& last_guard_ratios() const { return guard_ratios_; }
 
   // The diagonal of the Gauss-Newton Hessian of F(s)/F(1) at s (Appendix B), estimated with
   // num_probes Rademacher probes: diag(2 J^T J) with E[(J^T v)^2] = diag(J^T J). One block solve
@@ -58,19 +70,24 @@ class AsymmetryEnergy {
 
   double reference_value() const { return reference_; }  // F(1)
   int num_tets() const { return assembler_->num_tets(); }
-  int num_residuals() const { return static_cast<int>(S_.rows() * F_.cols()); }
+  int num_residuals() const { return static_cast<int>(S_.rows() * num_forces_); }
   int64_t factor_nnz() const { return cholesky_.factor_nnz(); }
 
  private:
   bool SolveDisplacements(const Eigen::VectorXd& s, std::string* error);
   double UnnormalizedValue() const;
+  Eigen::VectorXd GuardAsymmetries() const;  // A_j(s) of the guard loads
 
   const StiffnessAssembler* assembler_;
   Eigen::SparseMatrix<double> S_;
   Eigen::SparseMatrix<double> St_;  // S^T, kept for the adjoint right-hand sides
   Eigen::VectorXd row_weights_;
-  Eigen::MatrixXd F_;
+  Eigen::MatrixXd F_;  // the N forces, then the guard loads
+  Eigen::Index num_forces_;
   Eigen::VectorXd weights_;
+  double guard_weight_ = 0;
+  Eigen::VectorXd guard_reference_, guard_ratios_;  // A_j(1), A_j(s) / A_j(1)
+  double guard_penalty_ = 0;
   std::vector<std::array<int, 12>> element_dofs_;  // free index of each element dof, -1 if fixed
   AdjointGather gather_;
   Eigen::SparseMatrix<double> K_;

@@ -168,6 +168,14 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     *error = "weight_reg must be non-negative";
     return false;
   }
+  if (!(options.guard_weight >= 0)) {
+    *error = "guard_weight must be non-negative";
+    return false;
+  }
+  if (!options.guard_loads.empty() && options.solver == StiffnessSolver::kTrustRegion) {
+    *error = "guard loads need the L-BFGS-B solver (the residual form has no guard penalty)";
+    return false;
+  }
   const auto start = std::chrono::steady_clock::now();
   const AsymmetryOperator& op = TrainingOperator(setup, options.samples);
   const Eigen::SparseMatrix<double> S_free = FreeColumns(op.S, setup.dofs());
@@ -208,6 +216,14 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   const auto opt_start = std::chrono::steady_clock::now();
   AsymmetryEnergy energy(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
                          result->training.F, result->training.weights);
+  if (!options.guard_loads.empty()) {
+    Eigen::MatrixXd guards;
+    if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(), setup.nodal_volumes(), &guards, error)) {
+      *error = "guard loads: " + *error;
+      return false;
+    }
+    energy.SetGuardLoads(RestrictRows(setup.dofs(), guards), options.guard_weight);
+  }
   if (!energy.Initialize(error)) return false;
   result->factor_nnz = energy.factor_nnz();
   const Regularizer regularizer(setup.tet_volumes());
@@ -250,6 +266,9 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   result->optimization_seconds = SecondsSince(opt_start);
   std::string ignored;
   if (energy.Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
+    result->guard_ratios = energy.last_guard_ratios();
+    result->final_guard_penalty = energy.last_guard_penalty();
+    result->final_asymmetry -= options.guard_weight * result->final_guard_penalty;
     result->final_regularizer = regularizer.Value(result->s);
   }
   return true;

@@ -15,6 +15,7 @@
 #define SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,6 +42,11 @@ struct StiffnessOptimizationOptions {
   // weighted by its relative asymmetry; the group's share of F(1) is probe_share (the modes' is 1).
   int num_probe_loads = 30;
   double probe_share = 1.0;
+  // Guard loads (named loads, symmetric_loads.h; L-BFGS-B only), none of which may get more
+  // asymmetric than at s = 1: the hinge penalty of AsymmetryEnergy::SetGuardLoads with weight
+  // guard_weight (0: their ratios are reported, not enforced).
+  std::vector<std::string> guard_loads;
+  double guard_weight = 0;
   double weight_reg = 0.1;
   double s_min = 0.01;
   double s_max = 1.0;
@@ -76,6 +82,10 @@ struct StiffnessOptimizationResult {
   double final_asymmetry = 0;  // F(s)/F(1) at the result
   double final_regularizer = 0;
   int64_t factor_nnz = 0;
+  // The guard loads at the result: A_j(s) / A_j(1) and the penalty P(s) (final_asymmetry is F
+  // alone; the objective is final_asymmetry + w_r final_regularizer + w_g final_guard_penalty).
+  Eigen::VectorXd guard_ratios;
+  double final_guard_penalty = 0;
 };
 
 // Returns false (with *error) only when nothing usable was produced (bad options, training

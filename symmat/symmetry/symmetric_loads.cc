@@ -105,18 +105,21 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
   });
 }
 
-// A Gaussian bump of width 0.2 (half bounding-box diagonal) at a random node. Its direction, in
-// the frame of the group's fixed set at the bump's centre, is one of: radial (away from the plane
-// or axis), axial (along the fixed set, e.g. -z) or tangential, by seed modulo 3.
-LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
+// A Gaussian bump of width 0.2 (tip: 0.1; in half bounding-box diagonals) at a random node (tip:
+// in the outer quarter of the distance from the fixed set). Its direction, in the frame of the
+// group's fixed set at the bump's centre, is one of: radial (away from the plane or axis), axial
+// (along the fixed set, e.g. -z) or tangential, by seed modulo 3.
+LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed, bool tip) {
   const NormalizedFrame frame = FrameOf(mesh, group);
   const FixedSet fs = ComputeFixedSet(mesh, group);
   std::mt19937_64 rng(seed);
   // Centres favour the parts far from the plane or axis, where loads act in practice:
-  // probability proportional to the squared distance from the fixed set.
+  // probability proportional to the squared distance from the fixed set (tips: only the nodes
+  // in the outer quarter of that distance).
   std::vector<double> chance(mesh.num_nodes());
   for (int n = 0; n < mesh.num_nodes(); ++n) {
-    chance[n] = (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).squaredNorm();
+    const double d = (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).norm();
+    chance[n] = tip && d < 0.75 * fs.max_distance ? 0.0 : d * d;
   }
   std::discrete_distribution<int> node(chance.begin(), chance.end());
   const Eigen::Vector3d centre = mesh.V.row(node(rng)).transpose();
@@ -126,9 +129,33 @@ LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsi
   axial.normalize();
   const Eigen::Vector3d tangential = axial.cross(radial);
   const Eigen::Vector3d direction = seed % 3 == 0 ? radial : seed % 3 == 1 ? axial : tangential;
-  const double width = 0.2 * frame.scale;
+  const double width = (tip ? 0.1 : 0.2) * frame.scale;
   return Symmetrize(group, [centre, direction, width](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(direction * std::exp(-(x - centre).squaredNorm() / (2 * width * width)));
+  });
+}
+
+// Band load K (0 <= K < 9): a Gaussian band of the distance from the fixed set, centred at
+// (1 + 2 floor(K / 3)) / 6 of the largest distance (width 1/6), pushing radially (away from the
+// plane or axis), axially (as the bumps) or tangentially, by K modulo 3; symmetrized.
+LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k) {
+  const double centre = (1.0 + 2.0 * (k / 3)) / 6.0, width = 1.0 / 6.0;
+  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
+  axial.normalize();
+  const int direction = static_cast<int>(k % 3);
+  Eigen::Index column = 0;
+  fs.normal_projector.colwise().norm().maxCoeff(&column);
+  const Eigen::Vector3d in_plane = axial.cross(fs.normal_projector.col(column)).normalized();
+  return Symmetrize(group, [fs, axial, in_plane, centre, width, direction](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d r = fs.normal_projector * (x - fs.centre);
+    const double d = r.norm() / fs.max_distance;
+    if (!(d > 0)) return Eigen::Vector3d(Eigen::Vector3d::Zero());
+    const double window = std::exp(-0.5 * (d - centre) * (d - centre) / (width * width));
+    // Tangential: around the axis, or along the plane across the axial direction.
+    const Eigen::Vector3d across = fs.axis.isZero() ? in_plane : Eigen::Vector3d(fs.axis.cross(r));
+    const Eigen::Vector3d dir = direction == 0 ? Eigen::Vector3d(r / r.norm()) : direction == 1 ? axial : Eigen::Vector3d(across.normalized());
+    return Eigen::Vector3d(window * dir);
   });
 }
 
@@ -214,10 +241,24 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
       *error = "load '" + name + "': expected bump:SEED with SEED a non-negative integer";
       return false;
     }
-    load->density = RandomBumpLoad(mesh, group, seed);
+    load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/false);
+  } else if (name.rfind("tip:", 0) == 0) {
+    unsigned seed = 0;
+    if (!ParseSeed(name.substr(4), &seed)) {
+      *error = "load '" + name + "': expected tip:SEED with SEED a non-negative integer";
+      return false;
+    }
+    load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/true);
+  } else if (name.rfind("band:", 0) == 0) {
+    unsigned k = 0;
+    if (!ParseSeed(name.substr(5), &k) || k >= 9) {
+      *error = "load '" + name + "': expected band:K with K in 0..8";
+      return false;
+    }
+    load->density = BandLoad(fs, group, k);
   } else {
     *error = "unknown load '" + name +
-             "'; expected gravity, down_ends, outward, spin, random:SEED or all";
+             "'; expected gravity, down_ends, outward, spin, random:SEED, bump:SEED, tip:SEED, band:K or all";
     return false;
   }
   const double defect = LoadSymmetryDefect(mesh, group, load->density);
@@ -241,6 +282,18 @@ std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const
       }));
     }
   return densities;
+}
+
+std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {
+  const FixedSet fs = ComputeFixedSet(mesh, group);
+  std::vector<std::string> names;
+  for (unsigned k = 0; k < 9; ++k) {
+    const LoadDensity density = BandLoad(fs, group, k);
+    double largest = 0;
+    for (int n = 0; n < mesh.num_nodes(); ++n) largest = std::max(largest, density(mesh.V.row(n).transpose()).norm());
+    if (largest > 1e-6) names.push_back("band:" + std::to_string(k));
+  }
+  return names;
 }
 
 std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {

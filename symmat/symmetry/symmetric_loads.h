@@ -9,6 +9,13 @@
 //   outward    away from the plane or axis, on the ends
 //   spin       about the rotation axis, on the ends (rotation groups only)
 //   random:S   (1/|G|) sum_g T_g phi(g^{-1} x) for a random quadratic polynomial phi, seed S
+//   bump:S     a Gaussian bump (width 0.2 of the half bounding-box diagonal) at a random node,
+//              radial, axial or tangential by S modulo 3, symmetrized
+//   tip:S      the same with width 0.1, centred in the outer quarter of the distance from the
+//              plane or axis (a load on a tip)
+//   band:K     K in 0..8: a Gaussian band of the distance d from the plane or axis, centred at
+//              d / d_max = (1 + 2 floor(K / 3)) / 6 with width 1/6, radial, axial or tangential by
+//              K modulo 3 (stretch, bending and shear of the inner, middle and outer parts)
 // Every load is checked for symmetry at sample points; one that is not symmetric under the
 // group (gravity along a mirror normal, spin with a mirror) is an error naming the load.
 #ifndef SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_
@@ -34,6 +41,10 @@ struct SymmetricLoad {
 
 // The named loads that are symmetric under `group` on `mesh` ("all" expands to these).
 std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group);
+
+// The band loads band:0 ... band:8 that do not vanish under `group` on `mesh` (a group with a
+// mirror through its axis, such as a dihedral one, has no symmetric tangential field).
+std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group);
 
 // Builds the load `name` (see above) for `group` on `mesh`; false with a message when the name
 // is unknown or the load is not symmetric under the group.

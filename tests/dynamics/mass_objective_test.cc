@@ -1,5 +1,7 @@
 #include "symmat/dynamics/mass_objective.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "symmat/dynamics/acceleration_report.h"
@@ -26,7 +28,7 @@ struct MassProblem {
   std::unique_ptr<MassParameterization> parameterization;
   std::unique_ptr<MassObjective> objective;
 
-  MassProblem() {
+  explicit MassProblem(double weight_hinge = 0) {
     const StaticSetup& setup = *scene.setup;
     s = UniformVector(scene.mesh.num_tets(), 5, 0.5, 1.0);
     system = std::make_unique<RestAccelerationSystem>(setup, s, 0.01);
@@ -38,7 +40,8 @@ struct MassProblem {
     const AsymmetryOperator& op = setup.volume_operator();
     objective = std::make_unique<MassObjective>(system.get(), parameterization.get(), FreeColumns(op.S, setup.dofs()),
                                                 op.row_weights, RestrictRows(setup.dofs(), loads),
-                                                setup.FreeDofVolumes(), /*weight_fidelity=*/2.0, /*weight_reg=*/0.5);
+                                                setup.FreeDofVolumes(), /*weight_fidelity=*/2.0, /*weight_reg=*/0.5,
+                                                weight_hinge);
     EXPECT_TRUE(objective->Initialize(&error)) << error;
   }
 };
@@ -97,6 +100,32 @@ TEST(MassObjective, AdjointGradientMatchesCentralDifferences) {
   }
 }
 
+TEST(MassObjective, AdjointGradientWithTheHingeMatchesCentralDifferences) {
+  MassProblem problem(/*weight_hinge=*/50.0);
+  MassProblem plain;
+  const int n = problem.objective->NumParameters();
+  int active = 0;
+  for (unsigned seed : {4u, 5u, 6u}) {
+    const Eigen::VectorXd q = UniformVector(n, 10 + seed, 0.3, 3.0);
+    double value = 0, plain_value = 0;
+    Eigen::VectorXd gradient;
+    MassObjectiveTerms terms, plain_terms;
+    std::string error;
+    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, &terms, &error)) << error;
+    ASSERT_TRUE(plain.objective->EvaluateObjective(q, &plain_value, nullptr, &plain_terms, &error)) << error;
+    EXPECT_NEAR(value, plain_value + 50.0 * terms.hinge, 1e-12 * value);
+    active += terms.hinge > 0;
+    const Eigen::VectorXd d = UniformVector(n, 20 + seed, -1, 1).normalized();
+    EXPECT_LT(DirectionalError(*problem.objective, q, d, gradient), 1e-5) << "seed " << seed;
+  }
+  EXPECT_GT(active, 0);  // some load grew, so the hinge's gradient was tested
+  double value = 0;
+  MassObjectiveTerms terms;
+  std::string error;
+  ASSERT_TRUE(problem.objective->EvaluateObjective(Eigen::VectorXd::Ones(n), &value, nullptr, &terms, &error));
+  EXPECT_EQ(terms.hinge, 0.0);
+}
+
 TEST(MassObjective, DirectionalCheckRejectsAGradientWithoutTheNormalization) {
   // The same check fails for dJ/dr read as dJ/dq (the chain rule of the mass-preserving
   // normalization dropped), so the check above can fail.
@@ -131,6 +160,19 @@ TEST(OptimizeMass, LowersTheTrainingAsymmetryAndKeepsTheFreeMass) {
   for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
     if (scene.setup->node_is_fixed()[n]) EXPECT_EQ(result.r[n], 1.0);
   }
+  // The random and bump loads, then the band loads (a mirror keeps all nine).
+  ASSERT_EQ(result.training_loads.size(), 6u + 4u + 9u);
+  EXPECT_EQ(result.training_loads[10], "band:0");
+  // The two sample sets are two objectives with their own optimum (the optimizers' r, without
+  // the safeguard), each keeping the free mass.
+  options.num_validation_loads = 0;
+  MassOptimizationResult boundary, volume;
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &boundary, &error));
+  options.samples = SampleSet::kAllNodes;
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &volume, &error));
+  EXPECT_LT(volume.final_terms.asymmetry, 0.95 * volume.initial_terms.asymmetry);
+  EXPECT_GT((volume.r - boundary.r).norm(), 1e-6);
+  EXPECT_NEAR(volume.free_mass_after / volume.free_mass_before, 1.0, 1e-12);
 }
 
 TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeOfA) {
@@ -154,8 +196,11 @@ TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeO
   ASSERT_EQ(guarded.validation_loads.size(), 6u);
   EXPECT_EQ(guarded.validation_loads.front(), "random:501");
   EXPECT_EQ(guarded.validation_loads.back(), "bump:503");
-  EXPECT_TRUE(guarded.step == 0 || guarded.step == 0.25 || guarded.step == 0.5 || guarded.step == 0.75 ||
-              guarded.step == 1) << guarded.step;
+  // One of t = k / num_safeguard_steps.
+  const double k = guarded.step * options.num_safeguard_steps;
+  EXPECT_NEAR(k, std::round(k), 1e-12) << guarded.step;
+  EXPECT_GE(guarded.step, 0.0);
+  EXPECT_LE(guarded.step, 1.0);
   // Checked again from scratch: no validation load worse, frequencies and max |a| kept.
   Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 6);
   for (int j = 0; j < 6; ++j) loads.col(j) = scene.Load(guarded.validation_loads[j]);

@@ -192,5 +192,73 @@ TEST(AsymmetryEnergy, ReportsAStiffnessThatIsNotPositiveDefinite) {
   EXPECT_NEAR(value, 1.0, 1e-13);
 }
 
+// A scene whose energy also guards two of its own training forces and one load that is not.
+struct GuardedScene {
+  EnergyScene scene;
+  Eigen::MatrixXd guards;
+  double weight = 3.0;
+  std::unique_ptr<AsymmetryEnergy> energy;
+  GuardedScene() {
+    const AsymmetryOperator& op = scene.setup->volume_operator();
+    guards.resize(scene.training.F.rows(), 3);
+    guards << scene.training.F.col(0), scene.training.F.col(3), scene.training.F.col(1) + scene.training.F.col(2);
+    energy = std::make_unique<AsymmetryEnergy>(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights,
+                                               scene.training.F, scene.training.weights);
+    energy->SetGuardLoads(guards, weight);
+    std::string error;
+    EXPECT_TRUE(energy->Initialize(&error)) << error;
+  }
+  // A_j(s) / A_j(1) of guard j, from an energy whose only force is that guard.
+  double Ratio(int j, const Eigen::VectorXd& s) {
+    const AsymmetryOperator& op = scene.setup->volume_operator();
+    AsymmetryEnergy single(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights,
+                           Eigen::MatrixXd(guards.col(j)), Eigen::VectorXd::Ones(1));
+    std::string error;
+    EXPECT_TRUE(single.Initialize(&error)) << error;
+    return Value(&single, s);
+  }
+};
+
+TEST(AsymmetryEnergy, GuardPenaltyIsTheHingeOfEachGuardsOwnRatio) {
+  GuardedScene g;
+  const int n = g.scene.num_tets();
+  EXPECT_NEAR(Value(g.energy.get(), Eigen::VectorXd::Ones(n)), 1.0, 1e-13);
+  EXPECT_EQ(g.energy->last_guard_penalty(), 0.0);
+  int grown = 0;
+  for (unsigned trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd s = RandomInterior(n, 60 + trial, 0.05, 1.0);
+    const double value = Value(g.energy.get(), s);
+    double penalty = 0;
+    for (int j = 0; j < 3; ++j) {
+      const double ratio = g.Ratio(j, s);
+      EXPECT_NEAR(g.energy->last_guard_ratios()[j], ratio, 1e-10 * ratio);
+      penalty += std::pow(std::max(0.0, ratio - 1), 2) / 3;
+      grown += ratio > 1;
+    }
+    EXPECT_NEAR(g.energy->last_guard_penalty(), penalty, 1e-10 * penalty + 1e-300);
+    EXPECT_NEAR(value, Value(g.scene.energy.get(), s) + g.weight * penalty, 1e-10 * value);
+  }
+  EXPECT_GT(grown, 0);  // the hinge is active somewhere, so the checks above test it
+}
+
+TEST(AsymmetryEnergy, GradientWithGuardsMatchesCentralDifferences) {
+  GuardedScene g;
+  const int n = g.scene.num_tets();
+  int active = 0;
+  for (unsigned trial = 0; trial < 4; ++trial) {
+    const Eigen::VectorXd s = RandomInterior(n, 70 + trial, 0.05, 1.0);
+    const Eigen::VectorXd d = RandomDirection(n, 80 + trial);
+    double value = 0;
+    Eigen::VectorXd gradient;
+    std::string error;
+    ASSERT_TRUE(g.energy->Evaluate(s, &value, &gradient, &error)) << error;
+    active += g.energy->last_guard_penalty() > 0;
+    const double h = 1e-6;
+    const double fd = (Value(g.energy.get(), s + h * d) - Value(g.energy.get(), s - h * d)) / (2 * h);
+    EXPECT_NEAR(gradient.dot(d), fd, 1e-5 * std::abs(fd)) << "trial " << trial;
+  }
+  EXPECT_GT(active, 0);
+}
+
 }  // namespace
 }  // namespace symmat

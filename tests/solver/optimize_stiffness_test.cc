@@ -1,5 +1,6 @@
 #include "symmat/solver/optimize_stiffness.h"
 
+#include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -92,6 +93,32 @@ TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
   for (size_t j = 0; j < before.size(); ++j) {
     EXPECT_LT(after[j], before[j]) << "held-out load " << j << ": " << before[j] << " -> " << after[j];
   }
+}
+
+TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  // tip:3 gets more asymmetric in 30 unguarded iterations (its ratio is reported with weight 0).
+  StiffnessOptimizationOptions options = FastOptions(30);
+  options.guard_loads = {"tip:3", "band:4"};
+  options.guard_weight = 0;
+  StiffnessOptimizationResult free_run, guarded;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &free_run, &error)) << error;
+  ASSERT_EQ(free_run.guard_ratios.size(), 2);
+  EXPECT_GT(free_run.guard_ratios[0], 1.05);
+  EXPECT_EQ(free_run.final_guard_penalty, std::pow(free_run.guard_ratios[0] - 1, 2) / 2);
+  options.guard_weight = 10;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &guarded, &error)) << error;
+  EXPECT_LT(guarded.guard_ratios[0], 1.02);
+  EXPECT_LT(guarded.guard_ratios[1], 1.0);
+  EXPECT_NEAR(guarded.final_asymmetry + options.weight_reg * guarded.final_regularizer +
+                  options.guard_weight * guarded.final_guard_penalty,
+              guarded.summary.final_objective, 1e-9);
+  // The trust region has no guard penalty: refused, not ignored.
+  options.solver = StiffnessSolver::kTrustRegion;
+  EXPECT_FALSE(OptimizeStiffness(*c.setup, options, &guarded, &error));
+  EXPECT_NE(error.find("guard loads need the L-BFGS-B solver"), std::string::npos) << error;
 }
 
 TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {

@@ -86,7 +86,12 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
   for (const Case& c : cases) {
     std::vector<std::string> names = SymmetricLoadNames(c.mesh, *c.group);
     EXPECT_GE(names.size(), 2u) << c.group->Name();
-    for (const char* random : {"random:0", "random:1", "random:42", "random:999999999"}) names.push_back(random);
+    for (const char* random : {"random:0", "random:1", "random:42", "random:999999999", "bump:4", "tip:5"}) {
+      names.push_back(random);
+    }
+    const std::vector<std::string> bands = BandLoadNames(c.mesh, *c.group);
+    EXPECT_GE(bands.size(), 6u) << c.group->Name();  // radial and axial always
+    names.insert(names.end(), bands.begin(), bands.end());
     for (const std::string& name : names) {
       SymmetricLoad load;
       std::string error;
@@ -171,6 +176,57 @@ TEST(MakeSymmetricLoad, PutsTheEndLoadsOnlyOnTheOuterQuarter) {
   ASSERT_TRUE(MakeSymmetricLoad("outward", mesh, mirror, &outward, &error));
   EXPECT_GT(outward.density({0.95, 0, 0}).x(), 0);
   EXPECT_LT(outward.density({-0.95, 0, 0}).x(), 0);
+}
+
+TEST(MakeSymmetricLoad, CentresTipLoadsInTheOuterQuarter) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  const double d_max = mesh.V.col(0).cwiseAbs().maxCoeff();
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    SymmetricLoad load;
+    std::string error;
+    ASSERT_TRUE(MakeSymmetricLoad("tip:" + std::to_string(seed), mesh, mirror, &load, &error)) << error;
+    // The largest nodal density sits at a node in the outer quarter (the bump's centre).
+    int peak = 0;
+    double largest = 0;
+    for (int n = 0; n < mesh.num_nodes(); ++n) {
+      const double b = load.density(mesh.V.row(n).transpose()).norm();
+      if (b > largest) largest = b, peak = n;
+    }
+    EXPECT_GE(std::abs(mesh.V(peak, 0)), 0.75 * d_max - 1e-12) << seed;
+  }
+  SymmetricLoad load;
+  std::string error;
+  EXPECT_FALSE(MakeSymmetricLoad("tip:x", mesh, mirror, &load, &error));
+  EXPECT_TRUE(HasText(error, "expected tip:SEED")) << error;
+}
+
+TEST(MakeSymmetricLoad, PutsEachBandAtItsDistanceInItsDirection) {
+  const TetMesh mesh = testing::MirroredHalfBox();  // x in [-1, 1]: distance from the plane |x|
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  ASSERT_EQ(BandLoadNames(mesh, mirror).size(), 9u);
+  const double d_max = mesh.V.col(0).cwiseAbs().maxCoeff();
+  for (unsigned k = 0; k < 9; ++k) {
+    SymmetricLoad load;
+    std::string error;
+    ASSERT_TRUE(MakeSymmetricLoad("band:" + std::to_string(k), mesh, mirror, &load, &error)) << error;
+    const double centre = d_max * (1.0 + 2.0 * (k / 3)) / 6.0;
+    const Eigen::Vector3d at_centre = load.density({centre, 0, 0});
+    EXPECT_NEAR(at_centre.norm(), 1.0, 1e-12) << k;
+    EXPECT_NEAR(load.density({centre + d_max / 6.0, 0, 0}).norm(), std::exp(-0.5), 1e-12) << k;
+    // radial: away from the plane; axial: -z (in the plane); tangential: in the plane across it.
+    const Eigen::Vector3d expected = k % 3 == 0 ? Eigen::Vector3d::UnitX() : k % 3 == 1 ? Eigen::Vector3d(0, 0, -1)
+                                                                                       : Eigen::Vector3d(0, 1, 0);
+    EXPECT_NEAR(std::abs(at_centre.dot(expected)), 1.0, 1e-12) << k;
+  }
+  SymmetricLoad load;
+  std::string error;
+  EXPECT_FALSE(MakeSymmetricLoad("band:9", mesh, mirror, &load, &error));
+  EXPECT_TRUE(HasText(error, "band:K with K in 0..8")) << error;
+  // A dihedral group keeps no tangential field: its bands are the radial and axial ones.
+  const Dihedral d2(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(BandLoadNames(testing::TwiceMirroredQuarterBox(), d2),
+            (std::vector<std::string>{"band:0", "band:1", "band:3", "band:4", "band:6", "band:7"}));
 }
 
 }  // namespace
