@@ -34,6 +34,7 @@ COMMITTED=(
   "bird_2k            bird             0.16"
   "bird_6k            bird             0.11"
   "star3_graded_2k    star3_graded     0.12"
+  "star6_graded_4k    star6_graded     0.1"
 )
 
 # scaling series: h values giving about 1k 3k 12k 50k 100k 200k tets
