@@ -52,9 +52,12 @@ bool AsymmetryEnergy::Initialize(std::string* error) {
   if (!SolveDisplacements(ones, error)) return false;
   reference_ = UnnormalizedValue();
   guard_reference_ = GuardAsymmetries();
-  if (!(guard_reference_.array() > 0).all()) {
-    *error = "a guard load gives no asymmetry at s = 1";
-    return false;
+  for (Eigen::Index j = 0; j < guard_reference_.size(); ++j) {
+    if (!(guard_reference_[j] > 0)) {
+      *error = "guard load " + std::to_string(j + 1) + " of " + std::to_string(guard_reference_.size()) +
+               " gives no asymmetry at s = 1 (nothing to guard)";
+      return false;
+    }
   }
   if (!(reference_ > 0) || !std::isfinite(reference_)) {
     std::ostringstream msg;

@@ -241,6 +241,20 @@ TEST(AsymmetryEnergy, GuardPenaltyIsTheHingeOfEachGuardsOwnRatio) {
   EXPECT_GT(grown, 0);  // the hinge is active somewhere, so the checks above test it
 }
 
+TEST(AsymmetryEnergy, RejectsAGuardLoadWithNoAsymmetryNamingIt) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  const AsymmetryOperator& op = scene.setup->volume_operator();
+  AsymmetryEnergy energy(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights, scene.training.F,
+                         scene.training.weights);
+  Eigen::MatrixXd guards = Eigen::MatrixXd::Zero(scene.training.F.rows(), 2);
+  guards.col(0) = scene.training.F.col(0);
+  energy.SetGuardLoads(guards, 1.0);
+  std::string error;
+  EXPECT_FALSE(energy.Initialize(&error));
+  EXPECT_NE(error.find("guard load 2 of 2 gives no asymmetry"), std::string::npos) << error;
+}
+
 TEST(AsymmetryEnergy, GradientWithGuardsMatchesCentralDifferences) {
   GuardedScene g;
   const int n = g.scene.num_tets();
