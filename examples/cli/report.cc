@@ -26,6 +26,8 @@ nlohmann::json SceneToJson(const LoadedScene& scene) {
           {"tets", scene.mesh.num_tets()},
           {"symmetry", scene.group->Name()},
           {"fix", FixedRegionsToString(scene.fixed_regions)},
+          {"constraints", setup.constraints() == ConstraintModel::kPointPairs ? "point_pairs" : "dirichlet"},
+          {"constraint_points", setup.constraint_points().size()},
           {"fixed_nodes", setup.num_fixed_nodes()},
           {"free_dofs", setup.dofs().num_free()},
           {"youngs_modulus", scene.config.material.youngs_modulus},

@@ -26,6 +26,9 @@ DEFINE_string(symmetry, "",
 DEFINE_string(fix, "",
               "Fixed regions separated by ';': box:xmin,ymin,zmin,xmax,ymax,zmax | "
               "cylinder:px,py,pz:ax,ay,az:r | sphere:cx,cy,cz:r | slab:px,py,pz:nx,ny,nz:d");
+DEFINE_string(constraints, "dirichlet",
+              "How the --fix regions hold the mesh. Options are: dirichlet (the nodes inside, exactly), point_pairs "
+              "(those nodes and their images under the group, by stiff springs: a symmetric set, the paper's model).");
 DEFINE_double(youngs_modulus, 1e4, "Young's modulus E of the unscaled material.");
 DEFINE_double(poisson_ratio, 0.3, "Poisson's ratio nu.");
 DEFINE_double(density, 1.0, "Mass density (lumped mass).");
@@ -149,6 +152,10 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   if (FlagSet("mesh")) config.mesh_path = FLAGS_mesh;
   if (FlagSet("symmetry")) config.symmetry = FLAGS_symmetry;
   if (FlagSet("fix")) config.fix = FLAGS_fix;
+  if (FlagSet("constraints") && !ParseConstraintModel(FLAGS_constraints, &config.constraints)) {
+    *error = "--constraints: expected dirichlet or point_pairs, got '" + FLAGS_constraints + "'";
+    return false;
+  }
   if (FlagSet("youngs_modulus") || !scene_given) config.material.youngs_modulus = FLAGS_youngs_modulus;
   if (FlagSet("poisson_ratio") || !scene_given) config.material.poisson_ratio = FLAGS_poisson_ratio;
   if (FlagSet("density") || !scene_given) config.material.density = FLAGS_density;
@@ -170,7 +177,7 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   }
   std::vector<std::string> warnings;
   scene->setup = StaticSetup::Create(scene->mesh, *scene->group, scene->fixed_regions,
-                                     config.material, &warnings, error);
+                                     config.material, &warnings, error, config.constraints);
   if (!scene->setup) return false;
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return ReadMaterial(FLAGS_material, scene, error);

@@ -73,7 +73,8 @@ void CorotationalElasticity::Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd*
   CHECK_EQ(u.size(), 3 * mesh_.num_nodes());
   forces->setZero(u.size());
   if (K != nullptr) {
-    assembler_.Assemble(Eigen::VectorXd::Zero(mesh_.num_tets()), K);  // the pattern, zero values
+    // The pattern, with the point-constraint springs if any and no element yet.
+    assembler_.Assemble(Eigen::VectorXd::Zero(mesh_.num_tets()), K);
   }
   Eigen::Matrix<double, 12, 12> R12 = Eigen::Matrix<double, 12, 12>::Zero();
   for (int e = 0; e < mesh_.num_tets(); ++e) {
@@ -90,6 +91,12 @@ void CorotationalElasticity::Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd*
       if (scatter_[e][l] >= 0) values[scatter_[e][l]] += KR(l / 12, l % 12);
     }
   }
+  // Point-constraint springs (linear, in K already through Assemble): f -= K_c u.
+  if (assembler_.has_constant_term()) {
+    Eigen::VectorXd spring = Eigen::VectorXd::Zero(u.size());
+    assembler_.MultiplyConstantTerm(u, &spring);
+    *forces -= spring;
+  }
 }
 
 double CorotationalElasticity::Energy(const Eigen::VectorXd& u) const {
@@ -102,6 +109,11 @@ double CorotationalElasticity::Energy(const Eigen::VectorXd& u) const {
     for (int a = 0; a < 4; ++a) R12.block<3, 3>(3 * a, 3 * a) = R;
     const Eigen::Matrix<double, 12, 1> d = R12.transpose() * x - RestCorners(mesh_, e);
     energy += 0.5 * s_[e] * d.dot(assembler_.element_stiffness(e) * d);
+  }
+  if (assembler_.has_constant_term()) {
+    Eigen::VectorXd spring = Eigen::VectorXd::Zero(u.size());
+    assembler_.MultiplyConstantTerm(u, &spring);
+    energy += 0.5 * u.dot(spring);
   }
   return energy;
 }

@@ -115,7 +115,11 @@ void StiffnessAssembler::Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<
     std::copy(pattern_inner_.begin(), pattern_inner_.end(), K->innerIndexPtr());
   }
   double* values = K->valuePtr();
-  std::fill(values, values + num_nonzeros(), 0.0);
+  if (constant_values_.empty()) {
+    std::fill(values, values + num_nonzeros(), 0.0);
+  } else {
+    std::copy(constant_values_.begin(), constant_values_.end(), values);
+  }
   for (int e = 0; e < num_tets(); ++e) {
     const double s_e = s[e];
     const Eigen::Matrix<double, 12, 12>& K_e = element_stiffness_[e];
@@ -125,6 +129,31 @@ void StiffnessAssembler::Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<
       const LocalEntry& entry = LocalEntries()[l];
       values[scatter[l]] += s_e * K_e(entry.p, entry.q);
     }
+  }
+}
+
+void StiffnessAssembler::SetConstantTerm(const std::vector<Eigen::Triplet<double>>& lower_entries) {
+  constant_values_.assign(num_nonzeros(), 0.0);
+  for (const Eigen::Triplet<double>& t : lower_entries) {
+    const int i = t.row(), j = t.col();
+    CHECK(j >= 0 && j <= i && i < num_free()) << "constant term entry (" << i << ", " << j << ")";
+    const auto begin = pattern_inner_.begin() + pattern_outer_[j];
+    const auto end = pattern_inner_.begin() + pattern_outer_[j + 1];
+    const auto at = std::lower_bound(begin, end, i);
+    CHECK(at != end && *at == i) << "constant term entry (" << i << ", " << j << ") is outside the pattern of K";
+    constant_values_[at - pattern_inner_.begin()] += t.value();
+  }
+  constant_entries_ = lower_entries;
+  if (lower_entries.empty()) constant_values_.clear();
+}
+
+void StiffnessAssembler::MultiplyConstantTerm(const Eigen::VectorXd& x_full, Eigen::VectorXd* y_full) const {
+  CHECK_EQ(x_full.size(), dofs_.num_full());
+  CHECK_EQ(y_full->size(), dofs_.num_full());
+  for (const Eigen::Triplet<double>& t : constant_entries_) {
+    const int i = dofs_.free_to_full[t.row()], j = dofs_.free_to_full[t.col()];
+    (*y_full)[i] += t.value() * x_full[j];
+    if (i != j) (*y_full)[j] += t.value() * x_full[i];
   }
 }
 

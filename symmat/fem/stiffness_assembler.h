@@ -32,9 +32,19 @@ class StiffnessAssembler {
   StiffnessAssembler(const TetMesh& mesh, const DofMap& dofs, double youngs_modulus,
                      double poisson_ratio);
 
-  // K = sum_e s_e K_e over free dofs, lower triangle only. s: #T element scales (unitless).
+  // K = sum_e s_e K_e (+ the constant term, if set) over free dofs, lower triangle only. s: #T element scales (unitless).
   // K: num_free() x num_free(); reset to the pattern unless it already has it.
   void Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<double>* K) const;
+
+  // A term that does not depend on s, added by every later Assemble(): the penalty springs of
+  // point constraints (scene/point_constraints.h). entries: (row, col, value) on free dofs with
+  // row >= col, each within the pattern (the dofs of one tet); repeated entries add up.
+  // CHECK-fails for an entry outside the pattern.
+  void SetConstantTerm(const std::vector<Eigen::Triplet<double>>& lower_entries);
+  // y_full += K_c x_full for the constant term K_c (3 #V vectors; nothing without one), for
+  // models that build their own K (co-rotational).
+  void MultiplyConstantTerm(const Eigen::VectorXd& x_full, Eigen::VectorXd* y_full) const;
+  bool has_constant_term() const { return !constant_entries_.empty(); }
 
   // K += diag(d_free), e.g. to form M + h^2 K (METHOD.md section 7). d_free: num_free()
   // entries. K must have been produced by Assemble() of this assembler.
@@ -66,6 +76,9 @@ class StiffnessAssembler {
   std::vector<int> pattern_inner_;
   // scatter_[e][l]: index into valuePtr() of local entry l of tet e, -1 if a dof is fixed.
   std::vector<std::array<int, kLocalEntries>> scatter_;
+  // The constant term: its values in the pattern (empty: none) and its entries.
+  std::vector<double> constant_values_;
+  std::vector<Eigen::Triplet<double>> constant_entries_;
 };
 
 }  // namespace symmat

@@ -1,5 +1,6 @@
 # Sources of symmat/scene: scene files and the per-scene static setup.
 target_sources(symmat PRIVATE
   evaluate_loads.cc
+  point_constraints.cc
   scene_config.cc
   static_setup.cc)

@@ -16,6 +16,17 @@ std::string Folder(const std::string& path) {
 
 }  // namespace
 
+bool ParseConstraintModel(const std::string& text, ConstraintModel* model) {
+  if (text == "dirichlet") {
+    *model = ConstraintModel::kDirichlet;
+  } else if (text == "point_pairs") {
+    *model = ConstraintModel::kPointPairs;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* error) {
   std::string text;
   if (!ReadFileToString(path, &text, error)) return false;
@@ -25,7 +36,7 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
     return false;
   }
   static const std::set<std::string> kKeys = {"name", "mesh", "youngs_modulus", "poisson_ratio",
-                                              "density", "symmetry", "fix", "loads",
+                                              "density", "symmetry", "fix", "constraints", "loads",
                                               "train_on_loads", "dynamics"};
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (!kKeys.count(it.key())) {
@@ -65,6 +76,9 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
     return false;
   }
   scene->mesh_path = (!mesh.empty() && mesh[0] == '/') ? mesh : Folder(path) + mesh;
+  std::string constraints = "dirichlet";
+  if (!get_string("constraints", false, &constraints)) return false;
+  if (!ParseConstraintModel(constraints, &scene->constraints)) return bad("constraints", "\"dirichlet\" or \"point_pairs\"");
   if (json.contains("loads")) {
     if (!json["loads"].is_array()) return bad("loads", "an array of load names");
     scene->loads.clear();

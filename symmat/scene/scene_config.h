@@ -6,6 +6,7 @@
 //     "youngs_modulus": 10000, "poisson_ratio": 0.3, "density": 1.0,
 //     "symmetry": "reflection:0,0,0:1,0,0",    the --symmetry grammar
 //     "fix": "slab:0,0,0:1,0,0:0.3",           the --fix grammar
+//     "constraints": "dirichlet",              or "point_pairs" (static_setup.h)
 //     "loads": ["down_ends", "outward"],       loads the scene will see, when known
 //     "train_on_loads": false,                 train on these loads beside the modes
 //     "dynamics": false                        whether mass optimization is wanted
@@ -29,12 +30,16 @@ struct SceneConfig {
   MaterialParameters material;
   std::string symmetry;
   std::string fix;
+  ConstraintModel constraints = ConstraintModel::kDirichlet;
   std::vector<std::string> loads;
   bool train_on_loads = false;
   bool dynamics = false;
 };
 
 bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* error);
+
+// "dirichlet" or "point_pairs"; false for anything else.
+bool ParseConstraintModel(const std::string& text, ConstraintModel* model);
 
 }  // namespace symmat
 

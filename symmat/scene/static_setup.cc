@@ -115,7 +115,7 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
                                                  const std::vector<FixedRegion>& fixed_regions,
                                                  const MaterialParameters& material,
                                                  std::vector<std::string>* warnings,
-                                                 std::string* error) {
+                                                 std::string* error, ConstraintModel constraints) {
   const double diagonal = BoundingBoxDiagonal(mesh);
   if (!ValidateSymmetryGroup(group, diagonal, error)) return nullptr;
   if (!(material.youngs_modulus > 0) || !(material.poisson_ratio > -1 && material.poisson_ratio < 0.5) ||
@@ -133,6 +133,12 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   if (!CheckFixedRegionsSymmetric(mesh, group, fixed_regions, setup->node_is_fixed_, error)) return nullptr;
   if (!CheckSupportsHoldRigidMotions(mesh, setup->node_is_fixed_, diagonal, error)) return nullptr;
   setup->locator_ = std::make_unique<PointLocator>(mesh, setup->boundary_.F);
+  setup->constraints_ = constraints;
+  if (constraints == ConstraintModel::kPointPairs) {
+    // The region's nodes (which hold every rigid motion, checked above) and their images.
+    setup->constraint_points_ = SymmetricPointConstraints(mesh, group, setup->node_is_fixed_, *setup->locator_);
+    setup->node_is_fixed_.assign(mesh.num_nodes(), false);
+  }
 
   // How far the boundary is from invariant: images of boundary nodes that leave the mesh.
   double defect = 0;
@@ -178,6 +184,12 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   const DofMap dofs = MakeDofMap(mesh.num_nodes(), no_dofs);
   setup->assembler_ = std::make_unique<StiffnessAssembler>(mesh, dofs, material.youngs_modulus,
                                                            material.poisson_ratio);
+  if (constraints == ConstraintModel::kPointPairs) {
+    Eigen::SparseMatrix<double> K1;
+    setup->assembler_->Assemble(Eigen::VectorXd::Ones(mesh.num_tets()), &K1);
+    const double kappa = kPenaltyFactor * K1.diagonal().mean();
+    setup->assembler_->SetConstantTerm(PenaltyEntries(setup->constraint_points_, dofs, kappa));
+  }
   setup->nodal_volumes_ = NodalVolumes(mesh);
   setup->tet_volumes_ = TetVolumes(mesh);
   AsymmetryOperatorOptions options;

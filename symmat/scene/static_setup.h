@@ -29,11 +29,18 @@
 #include "symmat/fem/stiffness_assembler.h"
 #include "symmat/mesh/boundary_surface.h"
 #include "symmat/mesh/tet_mesh.h"
+#include "symmat/scene/point_constraints.h"
 #include "symmat/symmetry/asymmetry_operator.h"
 #include "symmat/symmetry/point_locator.h"
 #include "symmat/symmetry/symmetry_group.h"
 
 namespace symmat {
+
+// How the --fix regions hold the mesh (METHOD.md section 4).
+enum class ConstraintModel {
+  kDirichlet,   // exact Dirichlet on the mesh nodes inside the regions (what simulators do)
+  kPointPairs,  // the paper's symmetric points: those nodes and their images, by stiff springs
+};
 
 struct MaterialParameters {
   double youngs_modulus = 1e4;
@@ -44,10 +51,15 @@ struct MaterialParameters {
 class StaticSetup {
  public:
   // mesh and group must outlive the setup. warnings (may be null) receives non-fatal findings.
+  // constraints: kPointPairs leaves every node free and adds the penalty springs of
+  // SymmetricPointConstraints (point_constraints.h) to K(s), with kappa = kPenaltyFactor times
+  // the mean diagonal of K(1).
   static std::unique_ptr<StaticSetup> Create(const TetMesh& mesh, const SymmetryGroup& group,
                                              const std::vector<FixedRegion>& fixed_regions,
                                              const MaterialParameters& material,
-                                             std::vector<std::string>* warnings, std::string* error);
+                                             std::vector<std::string>* warnings, std::string* error,
+                                             ConstraintModel constraints = ConstraintModel::kDirichlet);
+  static constexpr double kPenaltyFactor = 1e4;
 
   // Static displacements for the loads (3 #V by L nodal forces) with stiffness scales s (#T):
   // K(s) u = f on the free dofs, u = 0 on the fixed nodes. Returns 3 #V by L.
@@ -58,6 +70,9 @@ class StaticSetup {
   const SymmetryGroup& group() const { return group_; }
   const BoundarySurface& boundary() const { return boundary_; }
   const std::vector<bool>& node_is_fixed() const { return node_is_fixed_; }
+  ConstraintModel constraints() const { return constraints_; }
+  // kPointPairs: the constrained points (empty for kDirichlet).
+  const std::vector<PointConstraint>& constraint_points() const { return constraint_points_; }
   int num_fixed_nodes() const;
   const DofMap& dofs() const { return assembler_->dofs(); }
   const StiffnessAssembler& assembler() const { return *assembler_; }
@@ -82,6 +97,8 @@ class StaticSetup {
   MaterialParameters material_;
   BoundarySurface boundary_;
   std::vector<bool> node_is_fixed_;
+  ConstraintModel constraints_ = ConstraintModel::kDirichlet;
+  std::vector<PointConstraint> constraint_points_;
   std::unique_ptr<StiffnessAssembler> assembler_;
   std::unique_ptr<PointLocator> locator_;
   AsymmetryOperator boundary_operator_, volume_operator_, node_operator_;

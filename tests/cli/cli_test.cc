@@ -310,6 +310,7 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kEval, Cuboid() + " --blas_threads=0", {"--blas_threads"});
   ExpectFailure(kOptimize, Cuboid() + " --time_limit=-1" + kQuick, {"--time_limit"});
   ExpectFailure(kOptimize, Cuboid() + " --mass_samples=surface" + kQuick, {"--mass_samples", "surface"});
+  ExpectFailure(kEval, Cuboid() + " --constraints=glue", {"--constraints", "glue"});
   ExpectFailure(kOptimize, Cuboid() + " --mass_safeguard_steps=0" + kQuick, {"--mass_safeguard_steps"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_weight=-1" + kQuick, {"--guard_weight"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});

@@ -44,8 +44,8 @@ TEST(Corotational, RigidRotationGivesNoElasticForce) {
   EXPECT_LT(model.Energy(u), 1e-20 * linear * u.norm());
 }
 
-TEST(Corotational, SmallDisplacementsGiveTheLinearForceAndStiffness) {
-  DynamicsScene scene;
+void ExpectTheLinearForceAndStiffnessForSmallDisplacements(ConstraintModel constraints) {
+  DynamicsScene scene(constraints);
   const Eigen::VectorXd s = UniformVector(scene.mesh.num_tets(), 3, 0.3, 1.0);
   const CorotationalElasticity model(scene.mesh, scene.setup->assembler(), s);
   Eigen::SparseMatrix<double> K, KR;
@@ -58,10 +58,35 @@ TEST(Corotational, SmallDisplacementsGiveTheLinearForceAndStiffness) {
   const Eigen::VectorXd linear = -(K.selfadjointView<Eigen::Lower>() * free);
   EXPECT_LT((Restrict(dofs, forces) - linear).norm(), 1e-5 * linear.norm());
   EXPECT_LT((Eigen::MatrixXd(KR) - Eigen::MatrixXd(K)).norm(), 1e-5 * Eigen::MatrixXd(K).norm());
-  // At a large displacement the two differ: the comparison above can fail.
+  // At a large displacement the two differ: the comparison above can fail (shown without point
+  // springs, whose linear force would dominate the difference).
+  if (constraints != ConstraintModel::kDirichlet) return;
   Eigen::VectorXd large_forces;
   model.Evaluate(Expand(dofs, 1e5 * free), &large_forces, nullptr);
   EXPECT_GT((Restrict(dofs, large_forces) - 1e5 * linear).norm(), 1e-3 * 1e5 * linear.norm());
+}
+
+TEST(Corotational, SmallDisplacementsGiveTheLinearForceAndStiffness) {
+  ExpectTheLinearForceAndStiffnessForSmallDisplacements(ConstraintModel::kDirichlet);
+}
+
+TEST(Corotational, SmallDisplacementsGiveTheLinearForceAndStiffnessWithPointConstraints) {
+  // The springs of the point constraints are in both (linear, not rotated).
+  ExpectTheLinearForceAndStiffnessForSmallDisplacements(ConstraintModel::kPointPairs);
+}
+
+TEST(Corotational, TheForceIsMinusTheGradientOfTheEnergyWithPointConstraints) {
+  DynamicsScene scene(ConstraintModel::kPointPairs);
+  ASSERT_FALSE(scene.setup->constraint_points().empty());
+  const Eigen::VectorXd s = UniformVector(scene.mesh.num_tets(), 5, 0.3, 1.0);
+  const CorotationalElasticity model(scene.mesh, scene.setup->assembler(), s);
+  const Eigen::VectorXd u = 0.05 * UniformVector(3 * scene.mesh.num_nodes(), 6, -1, 1);
+  const Eigen::VectorXd d = UniformVector(3 * scene.mesh.num_nodes(), 7, -1, 1);
+  Eigen::VectorXd forces;
+  model.Evaluate(u, &forces, nullptr);
+  const double h = 1e-6;
+  const double fd = (model.Energy(u + h * d) - model.Energy(u - h * d)) / (2 * h);
+  EXPECT_NEAR(-forces.dot(d), fd, 1e-5 * std::abs(fd));
 }
 
 }  // namespace

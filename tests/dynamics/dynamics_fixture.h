@@ -23,12 +23,13 @@ struct DynamicsScene {
   Reflection mirror{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
   std::unique_ptr<StaticSetup> setup;
 
-  DynamicsScene() : mesh(MirroredHalfBox(4, 2, 2, 0.0)) {
+  explicit DynamicsScene(ConstraintModel constraints = ConstraintModel::kDirichlet)
+      : mesh(MirroredHalfBox(4, 2, 2, 0.0)) {
     JitterNodes(&mesh, 0.02, 17);
     std::vector<FixedRegion> regions;
     std::string error;
     EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.15", &regions, &error)) << error;
-    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters{}, nullptr, &error);
+    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters{}, nullptr, &error, constraints);
     EXPECT_TRUE(setup) << error;
   }
 

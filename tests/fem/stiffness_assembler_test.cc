@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 
 #include "symmat/fem/element_stiffness.h"
 #include "symmat/fem/tet_geometry.h"
@@ -134,6 +136,49 @@ TEST(StiffnessAssembler, AddDiagonalChangesOnlyTheDiagonal) {
   Eigen::MatrixXd expected = before;
   expected.diagonal() += d;
   EXPECT_EQ(Eigen::MatrixXd(K), expected);
+}
+
+TEST(StiffnessAssembler, AddsTheConstantTermToEveryAssemblyAndMultipliesByIt) {
+  const TetMesh mesh = JitteredBox();
+  const DofMap dofs = MakeDofMap(mesh.num_nodes(), FixedFace(mesh));
+  StiffnessAssembler assembler(mesh, dofs, kE, kNu);
+  const Eigen::VectorXd s = RandomScales(mesh.num_tets(), 8);
+  Eigen::SparseMatrix<double> K0, K;
+  assembler.Assemble(s, &K0);
+  // Entries within the first tet's free dofs (lower triangle), one of them given twice.
+  std::vector<int> tet_dofs;
+  for (int a = 0; a < 4; ++a)
+    for (int c = 0; c < 3; ++c) {
+      const int i = dofs.full_to_free[3 * mesh.T(0, a) + c];
+      if (i >= 0) tet_dofs.push_back(i);
+    }
+  ASSERT_GE(tet_dofs.size(), 3u);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (size_t p = 0; p < tet_dofs.size(); ++p)
+    for (size_t q = 0; q <= p; ++q) {
+      const int i = std::max(tet_dofs[p], tet_dofs[q]), j = std::min(tet_dofs[p], tet_dofs[q]);
+      entries.emplace_back(i, j, 1.0 + p + 10.0 * q);
+    }
+  entries.push_back(entries.front());
+  assembler.SetConstantTerm(entries);
+  EXPECT_TRUE(assembler.has_constant_term());
+  assembler.Assemble(s, &K);
+  Eigen::SparseMatrix<double> C(dofs.num_free(), dofs.num_free());
+  C.setFromTriplets(entries.begin(), entries.end());  // repeated entries add up
+  EXPECT_LT((Eigen::MatrixXd(K) - Eigen::MatrixXd(K0) - Eigen::MatrixXd(C)).norm(), 1e-12 * Eigen::MatrixXd(K).norm());
+  // y += K_c x on full dofs is the symmetric product of the lower triangle.
+  const Eigen::VectorXd x_free = Eigen::VectorXd::LinSpaced(dofs.num_free(), -1.0, 1.0);
+  Eigen::VectorXd x_full = Eigen::VectorXd::Zero(dofs.num_full());
+  for (int i = 0; i < dofs.num_free(); ++i) x_full[dofs.free_to_full[i]] = x_free[i];
+  Eigen::VectorXd y_full = Eigen::VectorXd::Ones(dofs.num_full());
+  assembler.MultiplyConstantTerm(x_full, &y_full);
+  const Eigen::VectorXd expected = C.selfadjointView<Eigen::Lower>() * x_free;
+  for (int i = 0; i < dofs.num_free(); ++i) EXPECT_NEAR(y_full[dofs.free_to_full[i]], 1.0 + expected[i], 1e-12);
+  // Without a constant term again, Assemble() gives K0.
+  assembler.SetConstantTerm({});
+  EXPECT_FALSE(assembler.has_constant_term());
+  assembler.Assemble(s, &K);
+  EXPECT_EQ(Eigen::MatrixXd(K), Eigen::MatrixXd(K0));
 }
 
 TEST(StiffnessAssembler, KeepsTheElementMatricesOfTheMesh) {

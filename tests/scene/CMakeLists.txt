@@ -1,3 +1,4 @@
 symmat_add_test(test_scene
   scene_config_test.cc
+  point_constraints_test.cc
   static_setup_test.cc)

@@ -70,6 +70,12 @@ TEST(ReadSceneConfig, ReadsEveryFieldOfAScene) {
   EXPECT_EQ(scene.loads, (std::vector<std::string>{"down_ends", "spin", "outward"}));
   EXPECT_TRUE(scene.dynamics);
   EXPECT_FALSE(scene.train_on_loads);
+  EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);  // the default
+  const std::string path = WriteScene(
+      "point_pairs.json", R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
+                              "constraints": "point_pairs"})");
+  ASSERT_TRUE(ReadSceneConfig(path, &scene, &error)) << error;
+  EXPECT_EQ(scene.constraints, ConstraintModel::kPointPairs);
 }
 
 TEST(ReadSceneConfig, ResolvesTheMeshAgainstTheSceneFolderAndKeepsAbsolutePaths) {
@@ -118,6 +124,8 @@ TEST(ReadSceneConfig, RejectsValuesOfTheWrongType) {
                  "\"youngs_modulus\" must be a number");
   ExpectRejected("nu_bool.json", "{\"mesh\": \"m.msh\", \"poisson_ratio\": true, " + base + "}",
                  "\"poisson_ratio\" must be a number");
+  ExpectRejected("constraints_glue.json", "{\"mesh\": \"m.msh\", \"constraints\": \"glue\", " + base + "}",
+                 "\"constraints\" must be \"dirichlet\" or \"point_pairs\"");
   ExpectRejected("loads_string.json", "{\"mesh\": \"m.msh\", \"loads\": \"gravity\", " + base + "}",
                  "\"loads\" must be an array");
   ExpectRejected("loads_number.json", "{\"mesh\": \"m.msh\", \"loads\": [\"gravity\", 2], " + base + "}",
