@@ -1,8 +1,8 @@
 // Everything a static solve and an asymmetry measurement need, built once per scene:
 //
-//   boundary surface -> fixed nodes (exact Dirichlet on the nodes in the --fix regions) ->
-//   free-dof map -> element stiffnesses and the scatter map of K(s) -> point locator ->
-//   asymmetry operators.
+//   boundary surface -> fixed nodes (exact Dirichlet on the nodes in the --fix regions, or, for
+//   ConstraintModel::kPointPairs, those nodes and their images held by springs) -> free-dof map
+//   -> element stiffnesses and the scatter map of K(s) -> point locator -> asymmetry operators.
 //
 // Three operators serve three purposes: boundary_operator() samples the boundary nodes of
 // Omega_1 (the paper's measurement, used for the reported mean_rel and l2_rel);
