@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Held-out reduction of the static step on load families other than the acceptance table's:
+# the band loads (band:0..8), bumps with seeds training never uses (bump:1001..1010) and narrow
+# bumps on the tips (tip:1001..1010). Prints, per scene and family, the median and worst l2_rel
+# reduction and how many loads got worse.
+#   scripts/load_families.sh [OUT_DIR] [SCENE...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/load_families}
+shift || true
+scenes=("$@")
+[ ${#scenes[@]} -gt 0 ] || scenes=(cuboid_5k cross_2k fan5_3k bird_2k star6_graded_4k)
+bin=build/bin/symmat_optimize
+[ -x "$bin" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
+mkdir -p "$out"
+loads=$(python3 -c "print(','.join(['band:%d' % k for k in range(9)] + ['bump:%d' % k for k in range(1001, 1011)] + ['tip:%d' % k for k in range(1001, 1011)]))")
+for s in "${scenes[@]}"; do
+  echo "== $s" >&2
+  "$bin" --scene="scenes/$s.json" --progress=false --load="$loads" --num_held_out=0 --report="$out/$s.json" \
+    > "$out/$s.log" 2>&1 || { echo "symmat_optimize failed on $s, see $out/$s.log" >&2; exit 1; }
+done
+python3 - "$out" "${scenes[@]}" <<'PY'
+import json, os, statistics, sys
+folder, scenes = sys.argv[1], sys.argv[2:]
+families = ["band", "bump", "tip"]
+print("| scene | " + " | ".join("%s: median, worst, worse" % f for f in families) + " |")
+print("|---|" + "---|" * len(families))
+for scene in scenes:
+    with open(os.path.join(folder, scene + ".json")) as f:
+        loads = json.load(f)["loads"]
+    cells = []
+    for family in families:
+        r = [v["l2_rel_reduction"] for k, v in loads.items() if k.split(":")[0] == family]
+        cells.append("%.1fx, %.2fx, %d of %d" % (statistics.median(r), min(r), sum(x < 1 for x in r), len(r)))
+    print("| %s | %s |" % (scene, " | ".join(cells)))
+PY
