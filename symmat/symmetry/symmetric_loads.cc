@@ -105,6 +105,15 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
   });
 }
 
+// The unit direction along the fixed set that the bumps and bands call axial: -z projected on
+// the fixed set, or -y where -z is normal to it.
+Eigen::Vector3d AxialDirection(const FixedSet& fs) {
+  const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() - fs.normal_projector;
+  Eigen::Vector3d axial = along * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6) axial = along * Eigen::Vector3d(0, -1, 0);
+  return axial.normalized();
+}
+
 // A Gaussian bump of width 0.2 (tip: 0.1; in half bounding-box diagonals) at a random node (tip:
 // in the outer quarter of the distance from the fixed set). Its direction, in the frame of the
 // group's fixed set at the bump's centre, is one of: radial (away from the plane or axis), axial
@@ -124,9 +133,7 @@ LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsi
   std::discrete_distribution<int> node(chance.begin(), chance.end());
   const Eigen::Vector3d centre = mesh.V.row(node(rng)).transpose();
   const Eigen::Vector3d radial = (fs.normal_projector * (centre - fs.centre)).normalized();
-  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
-  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
-  axial.normalize();
+  const Eigen::Vector3d axial = AxialDirection(fs);
   const Eigen::Vector3d tangential = axial.cross(radial);
   const Eigen::Vector3d direction = seed % 3 == 0 ? radial : seed % 3 == 1 ? axial : tangential;
   const double width = (tip ? 0.1 : 0.2) * frame.scale;
@@ -140,9 +147,7 @@ LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsi
 // plane or axis), axially (as the bumps) or tangentially, by K modulo 3; symmetrized.
 LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k) {
   const double centre = (1.0 + 2.0 * (k / 3)) / 6.0, width = 1.0 / 6.0;
-  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
-  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
-  axial.normalize();
+  const Eigen::Vector3d axial = AxialDirection(fs);
   const int direction = static_cast<int>(k % 3);
   Eigen::Index column = 0;
   fs.normal_projector.colwise().norm().maxCoeff(&column);
@@ -154,8 +159,9 @@ LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k)
     const double window = std::exp(-0.5 * (d - centre) * (d - centre) / (width * width));
     // Tangential: around the axis, or along the plane across the axial direction.
     const Eigen::Vector3d across = fs.axis.isZero() ? in_plane : Eigen::Vector3d(fs.axis.cross(r));
-    const Eigen::Vector3d dir = direction == 0 ? Eigen::Vector3d(r / r.norm()) : direction == 1 ? axial : Eigen::Vector3d(across.normalized());
-    return Eigen::Vector3d(window * dir);
+    if (direction == 0) return Eigen::Vector3d(window * r / r.norm());
+    if (direction == 1) return Eigen::Vector3d(window * axial);
+    return Eigen::Vector3d(window * across.normalized());
   });
 }
 
