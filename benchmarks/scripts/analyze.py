@@ -116,9 +116,11 @@ def read_benchmark_csv(path):
     return rows
 
 
-def gnuplot(script):
+def gnuplot(png, size, script):
+    """Runs a gnuplot script that draws one PNG of the given size ("W,H")."""
+    preamble = "set terminal pngcairo size %s\nset output '%s'\nset termoption noenhanced\n" % (size, png)
     try:
-        subprocess.run(["gnuplot"], input=script.encode(), check=True)
+        subprocess.run(["gnuplot"], input=(preamble + script).encode(), check=True)
     except (OSError, subprocess.CalledProcessError) as e:
         print("gnuplot failed: %s" % e, file=sys.stderr)
 
@@ -442,29 +444,23 @@ def main():
     plots = ",\\\n  ".join(
         "'%s/table1_%s.dat' u 1:%d w lp t '%s %s'" % (dat, fam, col, fam, lab)
         for fam in fams for col, lab in ((2, "training"), (3, "per iteration"), (7, "per evaluation (est.)")))
-    gnuplot("""set terminal pngcairo size 900,600
-set output '%s/table1_scaling.png'
-set termoption noenhanced
-set logscale xy
+    gnuplot(os.path.join(out, "table1_scaling.png"), "900,600", """set logscale xy
 set grid
 set key left top
 set xlabel 'tets'
 set ylabel 'seconds'
 set title 'symmat_optimize scaling (2 cores): training and time per L-BFGS-B iteration'
 plot %s
-""" % (out, plots))
+""" % plots)
     plots = ",\\\n  ".join("'%s/table1_%s.dat' u 1:6 w lp t '%s'" % (dat, fam, fam) for fam in fams)
-    gnuplot("""set terminal pngcairo size 900,600
-set output '%s/table1_memory.png'
-set termoption noenhanced
-set logscale xy
+    gnuplot(os.path.join(out, "table1_memory.png"), "900,600", """set logscale xy
 set grid
 set key left top
 set xlabel 'tets'
 set ylabel 'peak RSS (MB)'
 set title 'symmat_optimize peak resident memory (/usr/bin/time -v)'
 plot %s
-""" % (out, plots))
+""" % plots)
     kinds = [("refined (s = 1)", "refined"), ("optimized", "optimized"), ("mirrored (exactly symmetric)", "mirrored")]
     for kind, short in kinds:
         with open(os.path.join(dat, "se_%s.dat" % short), "w") as f:
@@ -473,10 +469,7 @@ plot %s
                 f.write("%d %g %g %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
                                                  max(r["geomean_l2_rel_named"], 1.2e-3), r["dynamic_1s_s"],
                                                  max(r["dynamic_run_l2_rel"], 1.2e-3)))
-    gnuplot("""set terminal pngcairo size 1000,650
-set output '%s/speed_error.png'
-set termoption noenhanced
-set logscale xy
+    gnuplot(os.path.join(out, "speed_error.png"), "1000,650", """set logscale xy
 set yrange [1e-3:0.2]
 set grid
 set key right top
@@ -489,11 +482,8 @@ plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
      '%s/se_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
      '%s/se_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
      '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
-""" % (out, dat, dat, dat, dat, dat))
-    gnuplot("""set terminal pngcairo size 1000,650
-set output '%s/speed_error_dynamic.png'
-set termoption noenhanced
-set logscale xy
+""" % (dat, dat, dat, dat, dat))
+    gnuplot(os.path.join(out, "speed_error_dynamic.png"), "1000,650", """set logscale xy
 set yrange [1e-3:1]
 set grid
 set key right top
@@ -504,7 +494,7 @@ set title 'cuboid: asymmetry of a 1 s dynamic run (impulse, free vibration) agai
 plot '%s/se_refined.dat' u 5:6 w lp pt 7 t 'refined (s = 1)', \\
      '%s/se_optimized.dat' u 5:6 w p pt 9 ps 2 t 'optimized coarse mesh', \\
      '%s/se_mirrored.dat' u 5:6 w p pt 13 ps 2 t 'mirrored symmetric mesh (drawn at the bottom)'
-""" % (out, dat, dat, dat))
+""" % (dat, dat, dat))
 
     # ---- Held-out asymmetry against a time budget ------------------------------------------
     if budget:
@@ -531,17 +521,14 @@ plot '%s/se_refined.dat' u 5:6 w lp pt 7 t 'refined (s = 1)', \\
                     f.write("%g %g %g\n" % (b["optimization_s"], b["median_reduction_random"], b["worst_reduction_random"]))
             plots.append("'%s/budget_%s.dat' u 1:2 w lp pt 7 t '%s median'" % (dat_dir, name, name))
             plots.append("'%s/budget_%s.dat' u 1:3 w lp dt 2 t '%s worst'" % (dat_dir, name, name))
-        gnuplot("""set terminal pngcairo size 900,600
-set output '%s/budget.png'
-set termoption noenhanced
-set logscale x
+        gnuplot(os.path.join(out, "budget.png"), "900,600", """set logscale x
 set grid
 set key left top
 set xlabel 'optimization time (s)'
 set ylabel 'held-out l2_rel reduction (before / after)'
 set title 'about 12k tets, 2 cores: held-out asymmetry reduction against the time budget'
 plot %s
-""" % (out, ",\\\n  ".join(plots)))
+""" % (",\\\n  ".join(plots)))
 
     header = ["# Benchmark summary (%s mode)\n" % args.mode,
               "Machine: %s, %s, %d cores; written by benchmarks/scripts/analyze.py from the run of "

@@ -4,6 +4,8 @@
 
 #include <glog/logging.h>
 
+#include "symmat/energy/growth_hinge.h"
+
 namespace symmat {
 
 MassObjective::MassObjective(RestAccelerationSystem* system, const MassParameterization* parameterization,
@@ -58,10 +60,9 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   MassObjectiveTerms t;
   const Eigen::VectorXd asymmetry = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().transpose();
   t.asymmetry = asymmetry.dot(load_weights_) / reference_;
-  // Excess of each load's asymmetry over its value at r = 1 (zero where it did not grow).
-  Eigen::VectorXd excess = Eigen::VectorXd::Zero(F_.cols());
-  if (weight_hinge_ > 0) excess = (asymmetry.cwiseQuotient(asymmetry0_).array() - 1).cwiseMax(0).matrix();
-  t.hinge = excess.squaredNorm() / L;
+  GrowthHinge hinge;
+  if (weight_hinge_ > 0) hinge = EvaluateGrowthHinge(asymmetry, asymmetry0_, weight_hinge_);
+  t.hinge = hinge.value;
   t.fidelity = (dof_volumes_.asDiagonal() * D.cwiseAbs2()).colwise().sum().dot(load_weights_) / L;
   const Eigen::VectorXd& m = system_->lumped_mass();
   const double m_free = parameterization_->reference_free_mass();
@@ -74,7 +75,7 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   }
   if (gradient == nullptr) return true;
   Eigen::VectorXd c = load_weights_ / reference_;
-  if (weight_hinge_ > 0) c += (2 * weight_hinge_ / L) * excess.cwiseQuotient(asymmetry0_);
+  if (weight_hinge_ > 0) c += hinge.derivative;
   const Eigen::MatrixXd rhs =
       St_ * (row_weights_.asDiagonal() * SA * c.asDiagonal()) +
       dof_volumes_.asDiagonal() * D * (load_weights_ * (weight_fidelity_ / L)).asDiagonal();

@@ -8,7 +8,7 @@
 //   R(r) = sum_n m_n (r_n - 1)^2 / m_free
 //   P(r) = (1/L) sum_i max(0, A_i(r) / A_i(1) - 1)^2,  A_i = |W^{1/2} S a_i|^2   (no training load
 //                                              worse: F is a sum, and a gain on most loads
-//                                              can pay for a loss on a few)
+//                                              can pay for a loss on a few; growth_hinge.h)
 //
 // |z|^2_V = z^T W_v z with the nodal volumes. F alone is lowered by changing the size of a or by
 // moving mass onto the sampled nodes (METHOD.md section 7); G pins the training accelerations to

@@ -2,6 +2,7 @@
 # regularizer, and their Ceres forms.
 target_sources(symmat PRIVATE
   adjoint_gather.cc
+  growth_hinge.cc
   asymmetry_energy.cc
   asymmetry_residual.cc
   regularizer.cc

@@ -90,11 +90,11 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
   if (!SolveDisplacements(s, error)) return false;
   *value = UnnormalizedValue() / reference_;
   const Eigen::Index num_guards = F_.cols() - num_forces_;
-  Eigen::VectorXd excess;  // max(0, A_j(s) / A_j(1) - 1)
+  GrowthHinge hinge;
   if (num_guards > 0) {
-    guard_ratios_ = GuardAsymmetries().cwiseQuotient(guard_reference_);
-    excess = (guard_ratios_.array() - 1).cwiseMax(0).matrix();
-    guard_penalty_ = excess.squaredNorm() / num_guards;
+    hinge = EvaluateGrowthHinge(GuardAsymmetries(), guard_reference_, reference_ * guard_weight_);
+    guard_ratios_ = hinge.ratios;
+    guard_penalty_ = hinge.value;
     *value += guard_weight_ * guard_penalty_;
   }
   if (!std::isfinite(*value)) {
@@ -103,12 +103,12 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
   }
   if (gradient == nullptr) return true;
   // Adjoints: K lambda_i = S^T W S u_i, weighted up front by w_i for the forces and, for the
-  // guards, by F(1) d(w_g P)/dA_j = F(1) 2 w_g excess_j / (L A_j(1)), so that one gather with
-  // the factor -2 / F(1) below gives the whole gradient.
+  // guards, by F(1) d(w_g P)/dA_j (growth_hinge.h), so that one gather with the factor
+  // -2 / F(1) below gives the whole gradient.
   Eigen::VectorXd c(F_.cols());
   c.head(num_forces_) = weights_;
   if (num_guards > 0) {
-    c.tail(num_guards) = (reference_ * 2 * guard_weight_ / num_guards) * excess.cwiseQuotient(guard_reference_);
+    c.tail(num_guards) = hinge.derivative;
   }
   Eigen::MatrixXd L;
   if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * c.asDiagonal()), &L, error)) return false;

@@ -20,6 +20,7 @@
 #include <Eigen/SparseCore>
 
 #include "symmat/energy/adjoint_gather.h"
+#include "symmat/energy/growth_hinge.h"
 #include "symmat/fem/sparse_cholesky.h"
 #include "symmat/fem/stiffness_assembler.h"
 

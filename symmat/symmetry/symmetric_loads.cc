@@ -108,10 +108,10 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
 // The unit direction along the fixed set that the bumps and bands call axial: -z projected on
 // the fixed set, or -y where -z is normal to it.
 Eigen::Vector3d AxialDirection(const FixedSet& fs) {
-  const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() - fs.normal_projector;
-  Eigen::Vector3d axial = along * Eigen::Vector3d(0, 0, -1);
-  if (axial.norm() < 1e-6) axial = along * Eigen::Vector3d(0, -1, 0);
-  return axial.normalized();
+  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
+  axial.normalize();
+  return axial;
 }
 
 // A Gaussian bump of width 0.2 (tip: 0.1; in half bounding-box diagonals) at a random node (tip:
@@ -159,9 +159,10 @@ LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k)
     const double window = std::exp(-0.5 * (d - centre) * (d - centre) / (width * width));
     // Tangential: around the axis, or along the plane across the axial direction.
     const Eigen::Vector3d across = fs.axis.isZero() ? in_plane : Eigen::Vector3d(fs.axis.cross(r));
-    if (direction == 0) return Eigen::Vector3d(window * r / r.norm());
-    if (direction == 1) return Eigen::Vector3d(window * axial);
-    return Eigen::Vector3d(window * across.normalized());
+    const Eigen::Vector3d dir = direction == 0   ? Eigen::Vector3d(r / r.norm())
+                                : direction == 1 ? axial
+                                                 : Eigen::Vector3d(across.normalized());
+    return Eigen::Vector3d(window * dir);
   });
 }
 
