@@ -81,6 +81,10 @@ DEFINE_int32(mass_validation_loads, 10,
              "r steps back towards 1 until none of them gets worse (0: no safeguard).");
 DEFINE_double(mass_validation_min_ratio, 1.0,
               "Safeguard of the mass step: the least accepted ratio l2_rel(r = 1) / l2_rel(r) of a validation load.");
+DEFINE_double(mass_max_acceleration_change, 0.025,
+              "Safeguard of the mass step: the largest accepted relative change of a validation load's largest |a|.");
+DEFINE_double(mass_max_frequency_change, 0.015,
+              "Safeguard of the mass step: the largest accepted relative change of the five lowest eigenfrequencies.");
 DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");
 
 namespace {
@@ -276,6 +280,8 @@ int main(int argc, char** argv) {
     mass_options.max_iterations = FLAGS_mass_max_iterations;
     mass_options.num_validation_loads = FLAGS_mass_validation_loads;
     mass_options.min_validation_ratio = FLAGS_mass_validation_min_ratio;
+    mass_options.max_acceleration_change = FLAGS_mass_max_acceleration_change;
+    mass_options.max_frequency_change = FLAGS_mass_max_frequency_change;
     mass_options.progress = FLAGS_progress;
     if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output, &report, &error)) {
       return Fail("--optimize_mass: " + error);

@@ -35,6 +35,8 @@ COMMITTED=(
   "bird_6k            bird             0.11"
   "star3_graded_2k    star3_graded     0.12"
   "star6_graded_4k    star6_graded     0.1"
+  "gear5_graded_5k    gear5_graded     0.11"
+  "bracket_graded_3k  bracket_graded   0.12"
 )
 
 # scaling series: h values giving about 1k 3k 12k 50k 100k 200k tets

@@ -65,16 +65,18 @@ bool RunMassStep(const LoadedScene& scene, const Eigen::VectorXd& s, const std::
   }
   const double worst = held_out.empty() ? 0.0 : *std::min_element(held_out.begin(), held_out.end());
   const double max_a_change = after.max_acceleration / before.max_acceleration - 1;
+  const double per_load_a_change = LargestPerLoadAccelerationChange(before, after);
   const double mass_change = after.free_mass / before.free_mass - 1;
   double omega_change = 0;
   for (int k = 0; k < num_frequencies; ++k) {
     omega_change = std::max(omega_change, std::abs(after.omega[k] / before.omega[k] - 1));
   }
-  std::printf("held-out random loads: median %.3fx, worst %.3fx; max |a| %+.3f%%; free-node mass %+.2e; "
-              "5 lowest eigenfrequencies within %.3f%%\n",
-              Median(held_out), worst, 100 * max_a_change, mass_change, 100 * omega_change);
+  std::printf("held-out random loads: median %.3fx, worst %.3fx; max |a| %+.3f%% (each load's within %.3f%%); "
+              "free-node mass %+.2e; 5 lowest eigenfrequencies within %.3f%%\n",
+              Median(held_out), worst, 100 * max_a_change, 100 * per_load_a_change, mass_change, 100 * omega_change);
   mass["summary"] = {{"median_held_out_ratio", Median(held_out)}, {"worst_held_out_ratio", worst},
-                     {"max_acceleration_change", max_a_change}, {"free_mass_change", mass_change},
+                     {"max_acceleration_change", max_a_change},
+                     {"max_per_load_acceleration_change", per_load_a_change}, {"free_mass_change", mass_change},
                      {"max_eigenfrequency_change", omega_change},
                      {"omega_before", ToVector(before.omega)}, {"omega_after", ToVector(after.omega)}};
   (*report)["mass"] = mass;

@@ -1,6 +1,7 @@
 #include "symmat/dynamics/acceleration_report.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "symmat/dynamics/eigenfrequencies.h"
 #include "symmat/dynamics/mass_parameterization.h"
@@ -23,6 +24,15 @@ bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const E
   report->free_mass = MassParameterization(system.lumped_mass(), setup.node_is_fixed()).FreeMass(r);
   return LowestEigenfrequencies(setup.assembler(), s, system.FreeDofMass(r), num_frequencies, &report->omega,
                                 error);
+}
+
+double LargestPerLoadAccelerationChange(const MassStateReport& before, const MassStateReport& after) {
+  double change = 0;
+  for (size_t j = 0; j < before.loads.size(); ++j) {
+    const double reference = before.loads[j].max_displacement;
+    if (reference > 0) change = std::max(change, std::abs(after.loads[j].max_displacement / reference - 1));
+  }
+  return change;
 }
 
 }  // namespace symmat

@@ -28,6 +28,11 @@ bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const E
                      double time_step, const Eigen::MatrixXd& loads, int num_frequencies,
                      MassStateReport* report, std::string* error);
 
+// The largest relative change of one load's largest |a| between two reports of the same loads:
+// max_j abs(max_n |a_jn(after)| / max_n |a_jn(before)| - 1). Stricter than comparing the largest
+// |a| over all loads, which only sees the load with the largest accelerations.
+double LargestPerLoadAccelerationChange(const MassStateReport& before, const MassStateReport& after);
+
 }  // namespace symmat
 
 #endif  // SYMMAT_DYNAMICS_ACCELERATION_REPORT_H_

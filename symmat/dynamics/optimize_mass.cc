@@ -37,6 +37,8 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
     msg << "num_validation_loads must be in [0, 400] (got " << o.num_validation_loads << ")";
   else if (!(o.min_validation_ratio > 0)) msg << "min_validation_ratio must be positive";
   else if (o.num_safeguard_steps < 1) msg << "num_safeguard_steps must be at least 1";
+  else if (!(o.max_frequency_change >= 0) || !(o.max_acceleration_change >= 0))
+    msg << "max_frequency_change and max_acceleration_change must be non-negative";
   else if (o.first_seed + std::max(o.num_random_loads, o.num_bump_loads) > 501)
     msg << "training seeds reach the validation loads (seed 501 and up)";
   *error = msg.str();
@@ -79,7 +81,7 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassPar
     }
     const double worst = *std::min_element(ratios.begin(), ratios.end());
     const double frequency_change = (state.omega.array() / reference.omega.array() - 1).abs().maxCoeff();
-    const double acceleration_change = std::abs(state.max_acceleration / reference.max_acceleration - 1);
+    const double acceleration_change = LargestPerLoadAccelerationChange(reference, state);
     if (options.progress) {
       std::fprintf(stderr, "mass safeguard t = %.2f: validation median %.3fx worst %.3fx, eigenfrequencies %.2f%%, "
                            "max |a| %.2f%%\n", t, Median(ratios), worst, 100 * frequency_change,

@@ -52,12 +52,13 @@ struct MassOptimizationOptions {
   // r(t) = MassScale(1 + t (q - 1)) for the largest t = k / num_safeguard_steps (k = n ... 0) at which every
   // validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least min_validation_ratio (1: no
   // load's acceleration asymmetry grows), the five lowest eigenfrequencies move by at
-  // most max_frequency_change and the largest |a| by at most max_acceleration_change (relative);
+  // most max_frequency_change and each validation load's largest |a| by at most
+  // max_acceleration_change (relative; LargestPerLoadAccelerationChange);
   // t = 0 is r = 1 (BUILD_NOTES.md, "Mass step").
   int num_validation_loads = 10;
   double min_validation_ratio = 1.0;
   double max_frequency_change = 0.015;
-  double max_acceleration_change = 0.02;
+  double max_acceleration_change = 0.025;
   int num_safeguard_steps = 10;
 };
 

@@ -1,6 +1,7 @@
 #include "symmat/dynamics/mass_objective.h"
 
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -210,8 +211,48 @@ TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeO
   ASSERT_TRUE(ReportMassState(*scene.setup, s, guarded.r, 0.01, loads, 5, &after, &error)) << error;
   for (int j = 0; j < 6; ++j) EXPECT_LE(after.loads[j].l2_rel, before.loads[j].l2_rel * (1 + 1e-12)) << j;
   EXPECT_LE((after.omega.array() / before.omega.array() - 1).abs().maxCoeff(), options.max_frequency_change);
-  EXPECT_LE(std::abs(after.max_acceleration / before.max_acceleration - 1), options.max_acceleration_change);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LE(std::abs(after.loads[j].max_displacement / before.loads[j].max_displacement - 1),
+              options.max_acceleration_change) << j;
+  }
   EXPECT_NEAR(after.free_mass / before.free_mass, 1.0, 1e-12);
+}
+
+TEST(LargestPerLoadAccelerationChange, SeesTheLoadWhoseLargestAccelerationMovesMost) {
+  MassStateReport before, after;
+  before.loads.resize(2);
+  after.loads.resize(2);
+  // Load 0 has small accelerations that grow by 5%; load 1 has the largest |a| over all loads,
+  // which falls by 1%: the largest |a| over all loads moves by 1% only.
+  before.loads[0].max_displacement = 2.0;
+  after.loads[0].max_displacement = 2.1;
+  before.loads[1].max_displacement = 10.0;
+  after.loads[1].max_displacement = 9.9;
+  EXPECT_NEAR(LargestPerLoadAccelerationChange(before, after), 0.05, 1e-12);
+  EXPECT_NEAR(LargestPerLoadAccelerationChange(after, before), 0.1 / 2.1, 1e-12);
+  EXPECT_EQ(LargestPerLoadAccelerationChange(before, before), 0.0);
+}
+
+TEST(OptimizeMass, RejectsBadOptionsNamingThem) {
+  DynamicsScene scene;
+  const Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.mesh.num_tets());
+  const auto error_of = [&](const std::function<void(MassOptimizationOptions*)>& change) {
+    MassOptimizationOptions options;
+    change(&options);
+    MassOptimizationResult result;
+    std::string error;
+    EXPECT_FALSE(OptimizeMass(*scene.setup, s, options, &result, &error));
+    return error;
+  };
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->time_step = 0; }).find("time step"), std::string::npos);
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->num_safeguard_steps = 0; }).find("num_safeguard_steps"),
+            std::string::npos);
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->max_acceleration_change = -0.01; })
+                .find("max_acceleration_change"),
+            std::string::npos);
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->max_frequency_change = std::nan(""); })
+                .find("max_frequency_change"),
+            std::string::npos);
 }
 
 TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheValidationLoads) {
