@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 #include <glog/logging.h>
+#include <omp.h>
 
 namespace symmat {
 namespace {
@@ -28,6 +29,28 @@ class ScopedMessageSink {
 
  private:
   std::string* previous_;
+};
+
+// CHOLMOD 3 opens OpenMP regions with num_threads(CHOLMOD_OMP_NUM_THREADS), 4 in Debian's
+// build, whatever the machine has. On 2 cores those 4 threads cost more than they give: the
+// numeric factorization of a 12k-tet K takes 58 ms with them and 33 ms with one thread (100k
+// tets: 857 against 647 ms; BUILD_NOTES.md, "OpenMP inside CHOLMOD"). A num_threads clause
+// overrides nthreads-var, but with dyn-var true the runtime may give fewer threads, and libgomp
+// then caps them at nthreads-var: so for the duration of a CHOLMOD call this thread asks for
+// dynamic teams of at most one thread. Both settings are this thread's and are restored after.
+class ScopedSerialOpenMp {
+ public:
+  ScopedSerialOpenMp() : dynamic_(omp_get_dynamic()), max_threads_(omp_get_max_threads()) {
+    omp_set_dynamic(1);
+    omp_set_num_threads(1);
+  }
+  ~ScopedSerialOpenMp() {
+    omp_set_num_threads(max_threads_);
+    omp_set_dynamic(dynamic_);
+  }
+
+ private:
+  int dynamic_, max_threads_;
 };
 
 // A view of the lower triangle of an Eigen matrix; CHOLMOD does not write to an input matrix.
@@ -111,6 +134,7 @@ SparseCholesky::~SparseCholesky() {
 bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::string* error) {
   CHECK(error != nullptr);
   ScopedMessageSink sink(&impl_->messages);
+  ScopedSerialOpenMp serial;
   impl_->FreeFactor();
   impl_->n = -1;
   cholmod_sparse A = ViewLower(lower);
@@ -134,6 +158,7 @@ bool SparseCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::st
   CHECK_EQ(lower.nonZeros(), impl_->nnz)
       << "Factorize() with a pattern other than the analyzed one";
   ScopedMessageSink sink(&impl_->messages);
+  ScopedSerialOpenMp serial;
   impl_->factorized = false;
   cholmod_sparse A = ViewLower(lower);
   const int ok = cholmod_factorize(&A, impl_->factor, &impl_->common);
@@ -167,6 +192,7 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
     return true;
   }
   ScopedMessageSink sink(&impl_->messages);
+  ScopedSerialOpenMp serial;
   cholmod_dense b = ViewDense(B);
   cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &impl_->common);
   if (x == nullptr || impl_->common.status < CHOLMOD_OK) {

@@ -3,6 +3,8 @@
 #include <glog/logging.h>
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <Eigen/Cholesky>
 #include <cstdlib>
 
@@ -70,6 +72,32 @@ void ExpectSolvesLikeDenseLLT(const SparseCholesky::Options& options) {
 
 TEST(SparseCholesky, SupernodalMetisSolvesManyRightHandSidesLikeDenseLLT) {
   ExpectSolvesLikeDenseLLT(SparseCholesky::Options());
+}
+
+TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
+  // Each call runs CHOLMOD's own OpenMP regions on one thread (sparse_cholesky.cc) and then
+  // gives the caller back its dynamic-teams setting and thread count.
+  const SmallProblem problem = MakeSmallProblem(5);
+  const int dynamic = omp_get_dynamic(), max_threads = omp_get_max_threads();
+  omp_set_dynamic(0);
+  omp_set_num_threads(3);
+  SparseCholesky cholesky;
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
+  ASSERT_TRUE(cholesky.Factorize(problem.K, &error)) << error;
+  Eigen::MatrixXd X;
+  ASSERT_TRUE(cholesky.Solve(Eigen::MatrixXd::Ones(problem.K.rows(), 2), &X, &error)) << error;
+  EXPECT_EQ(omp_get_dynamic(), 0);
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  int team = 0;
+#pragma omp parallel
+  {
+#pragma omp single
+    team = omp_get_num_threads();
+  }
+  EXPECT_EQ(team, 3);
+  omp_set_num_threads(max_threads);
+  omp_set_dynamic(dynamic);
 }
 
 TEST(SparseCholesky, SimplicialAndCholmodsOwnOrderingSolveLikeDenseLLT) {
