@@ -73,22 +73,28 @@ cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
   return A;
 }
 
-cholmod_dense ViewDense(const Eigen::MatrixXd& B) {
+// A view of columns [first, first + count) of B.
+cholmod_dense ViewColumns(const Eigen::MatrixXd& B, Eigen::Index first, Eigen::Index count) {
   cholmod_dense D = {};
   D.nrow = B.rows();
-  D.ncol = B.cols();
-  D.nzmax = B.size();
+  D.ncol = count;
+  D.nzmax = B.rows() * count;
   D.d = B.rows();
-  D.x = const_cast<double*>(B.data());
+  D.x = const_cast<double*>(B.data() + B.rows() * first);
   D.xtype = CHOLMOD_REAL;
   D.dtype = CHOLMOD_DOUBLE;
   return D;
 }
 
+// Solve() splits its right-hand sides in two halves from twice this many on.
+constexpr Eigen::Index kMinColumnsPerPart = 8;
+
 }  // namespace
 
 struct SparseCholesky::Impl {
   cholmod_common common;
+  // Workspace of the second thread of Solve(); the factor lives in common.
+  cholmod_common solve_common;
   cholmod_factor* factor = nullptr;
   int n = -1;
   int64_t nnz = -1;
@@ -124,10 +130,14 @@ SparseCholesky::SparseCholesky(const Options& options) : impl_(new Impl) {
     c.method[0].ordering = CHOLMOD_METIS;
     c.postorder = 1;
   }
+  cholmod_start(&impl_->solve_common);
+  impl_->solve_common.print = 0;
+  impl_->solve_common.error_handler = RecordCholmodMessage;
 }
 
 SparseCholesky::~SparseCholesky() {
   impl_->FreeFactor();
+  cholmod_finish(&impl_->solve_common);
   cholmod_finish(&impl_->common);
 }
 
@@ -187,22 +197,37 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
   CHECK(error != nullptr);
   CHECK(impl_->factorized) << "Solve() without a successful Factorize()";
   CHECK_EQ(B.rows(), impl_->n);
-  if (B.cols() == 0) {
-    X->resize(B.rows(), 0);
-    return true;
+  X->resize(B.rows(), B.cols());
+  if (B.cols() == 0) return true;
+  // The columns are independent: two halves, each solved with its own CHOLMOD workspace on the
+  // same factor (cholmod_solve does not write to L), on two threads when there are two. The
+  // split does not depend on the threads, so neither do the results (the BLAS kernels round
+  // differently for other column counts).
+  const int parts = B.cols() >= 2 * kMinColumnsPerPart ? 2 : 1;
+  const int threads = parts == 2 && !omp_in_parallel() && omp_get_max_threads() >= 2 ? 2 : 1;
+  cholmod_common* commons[2] = {&impl_->common, &impl_->solve_common};
+  std::string messages[2];
+  bool ok[2] = {true, true};
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int part = 0; part < parts; ++part) {
+    const Eigen::Index first = part * B.cols() / parts, last = (part + 1) * B.cols() / parts;
+    ScopedMessageSink sink(&messages[part]);
+    ScopedSerialOpenMp serial;
+    cholmod_dense b = ViewColumns(B, first, last - first);
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, commons[part]);
+    ok[part] = x != nullptr && commons[part]->status >= CHOLMOD_OK;
+    if (ok[part]) {
+      X->middleCols(first, last - first) = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
+          static_cast<const double*>(x->x), B.rows(), last - first, Eigen::OuterStride<>(x->d));
+    }
+    if (x != nullptr) cholmod_free_dense(&x, commons[part]);
   }
-  ScopedMessageSink sink(&impl_->messages);
-  ScopedSerialOpenMp serial;
-  cholmod_dense b = ViewDense(B);
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &impl_->common);
-  if (x == nullptr || impl_->common.status < CHOLMOD_OK) {
-    *error = "solve failed: " + impl_->messages;
-    if (x != nullptr) cholmod_free_dense(&x, &impl_->common);
-    return false;
+  for (int part = 0; part < parts; ++part) {
+    if (!ok[part]) {
+      *error = "solve failed: " + messages[part];
+      return false;
+    }
   }
-  *X = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-      static_cast<const double*>(x->x), B.rows(), B.cols(), Eigen::OuterStride<>(x->d));
-  cholmod_free_dense(&x, &impl_->common);
   return true;
 }
 

@@ -52,8 +52,9 @@ class SparseCholesky {
   // instance then holds no usable factorization until a later Factorize() succeeds.
   bool Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error);
 
-  // X = K^{-1} B for n x k right-hand sides, all columns in one cholmod_solve call. Needs a
-  // successful Factorize().
+  // X = K^{-1} B for n x k right-hand sides. From 16 columns on, the two halves of B are solved
+  // on two threads (or one after the other when only one is available, with the same result).
+  // Needs a successful Factorize().
   bool Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const;
 
   // BX <- K^{-1} BX.

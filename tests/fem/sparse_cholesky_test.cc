@@ -100,6 +100,28 @@ TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
   omp_set_dynamic(dynamic);
 }
 
+TEST(SparseCholesky, ManyRightHandSidesGiveTheSameResultOnOneThreadOrTwo) {
+  // 21 columns: Solve() splits them in halves of 10 and 11.
+  const SmallProblem problem = MakeSmallProblem(7);
+  const Eigen::MatrixXd dense =
+      Eigen::MatrixXd(Eigen::SparseMatrix<double>(problem.K.selfadjointView<Eigen::Lower>()));
+  std::srand(11);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(problem.K.rows(), 21);
+  SparseCholesky cholesky;
+  std::string error;
+  ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
+  ASSERT_TRUE(cholesky.Factorize(problem.K, &error)) << error;
+  const int max_threads = omp_get_max_threads();
+  Eigen::MatrixXd X1, X2;
+  omp_set_num_threads(1);
+  ASSERT_TRUE(cholesky.Solve(B, &X1, &error)) << error;
+  omp_set_num_threads(2);
+  ASSERT_TRUE(cholesky.Solve(B, &X2, &error)) << error;
+  omp_set_num_threads(max_threads);
+  EXPECT_EQ(X1, X2);
+  EXPECT_LT(RelativeError(X2, dense.llt().solve(B)), 1e-10);
+}
+
 TEST(SparseCholesky, SimplicialAndCholmodsOwnOrderingSolveLikeDenseLLT) {
   SparseCholesky::Options options;
   options.supernodal = false;
