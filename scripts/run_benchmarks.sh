@@ -207,7 +207,9 @@ RATIO_SCENES=("$ROOT/scenes/cuboid_12k.json")
 step ratio && for scene in "${RATIO_SCENES[@]}"; do
   name=$(basename "$scene" .json)
   if [[ $QUICK == 1 ]]; then flags=(--repetitions=3 --lbfgs_iterations=5); else flags=(--repetitions=5 --lbfgs_iterations=10); fi
-  [[ $name == cuboid_h* ]] && flags=(--repetitions=3 --lbfgs_iterations=3)
+  # 100k tets: fewer repetitions of the kernels, but as many L-BFGS-B iterations as at 12k: the
+  # first iteration's line search takes several evaluations, and 3 iterations overweight it.
+  [[ $name == cuboid_h* ]] && flags=(--repetitions=3 --lbfgs_iterations=10)
   log "bm_iteration_ratio $name ${flags[*]}"
   "$BM_RATIO" --scene="$scene" "${flags[@]}" >"$WORK/reports/$name.ratio.txt" 2>"$WORK/reports/$name.ratio.log"
   echo "$name" >>"$WORK/reports/ratio_runs.txt"
