@@ -13,10 +13,7 @@ namespace symmat {
 
 namespace {
 
-using io_internal::ParseDouble;
-using io_internal::ParseInt64;
 using io_internal::Quote;
-using io_internal::TextScanner;
 
 // Sections that are skipped, with the number of tokens per entry.
 struct SkippedSection {
@@ -61,31 +58,17 @@ bool SameKeyword(std::string_view a, std::string_view b) {
 class MeditParser {
  public:
   MeditParser(const std::string& bytes, const std::string& source, std::string* error)
-      : scanner_(bytes, '#'), source_(source), error_(error) {}
+      : scanner_(bytes, '#', source, error) {}
 
   bool Parse(TetMesh* mesh, std::vector<std::string>* notes);
 
  private:
-  bool Fail(const std::string& message) {
-    *error_ = io_internal::AtLine(source_, scanner_.line(), message);
-    return false;
-  }
-  bool ReadInt(int64_t* value, const std::string& what) {
-    std::string_view token;
-    if (!scanner_.NextToken(&token)) return Fail("unexpected end of file, expected " + what);
-    if (!ParseInt64(token, value)) return Fail("expected " + what + ", found " + Quote(token));
-    return true;
-  }
-  bool ReadDouble(double* value, const std::string& what) {
-    std::string_view token;
-    if (!scanner_.NextToken(&token)) return Fail("unexpected end of file, expected " + what);
-    if (!ParseDouble(token, value)) return Fail("expected " + what + ", found " + Quote(token));
-    return true;
-  }
+  bool Fail(const std::string& message) const { return scanner_.Fail(message); }
+
   // The entry count after a section keyword; each entry has `tokens_each` tokens of at least
   // 2 bytes.
   bool ReadCount(const std::string& section, int tokens_each, int64_t* count) {
-    if (!ReadInt(count, "the number of " + section)) return false;
+    if (!scanner_.ReadInt(count, "the number of " + section)) return false;
     if (*count < 0 || *count > std::numeric_limits<int>::max() ||
         static_cast<uint64_t>(*count) > scanner_.remaining() / (2 * tokens_each)) {
       return Fail("number of " + section + " " + std::to_string(*count) +
@@ -98,9 +81,7 @@ class MeditParser {
   bool ParseVertices();
   bool ParseTetrahedra();
 
-  TextScanner scanner_;
-  const std::string& source_;
-  std::string* error_;
+  io_internal::TokenReader scanner_;
   bool have_vertices_ = false;
   bool have_tetrahedra_ = false;
   std::vector<double> coordinates_;
@@ -114,7 +95,7 @@ bool MeditParser::ParseHeader() {
     return Fail("not a Medit file: expected MeshVersionFormatted at the start");
   }
   int64_t version = 0;
-  if (!ReadInt(&version, "the format version")) return false;
+  if (!scanner_.ReadInt(&version, "the format version")) return false;
   if (version < 1 || version > 4) {
     return Fail("unsupported MeshVersionFormatted " + std::to_string(version));
   }
@@ -122,7 +103,7 @@ bool MeditParser::ParseHeader() {
     return Fail("expected Dimension after MeshVersionFormatted");
   }
   int64_t dimension = 0;
-  if (!ReadInt(&dimension, "the dimension")) return false;
+  if (!scanner_.ReadInt(&dimension, "the dimension")) return false;
   if (dimension != 3) return Fail("dimension " + std::to_string(dimension) + " is not 3");
   return true;
 }
@@ -136,14 +117,14 @@ bool MeditParser::ParseVertices() {
   for (int64_t i = 0; i < count; ++i) {
     for (int d = 0; d < 3; ++d) {
       double x = 0;
-      if (!ReadDouble(&x, "a coordinate of vertex " + std::to_string(i + 1))) return false;
+      if (!scanner_.ReadDouble(&x, "a coordinate of vertex " + std::to_string(i + 1))) return false;
       if (!std::isfinite(x)) {
         return Fail("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
       }
       coordinates_.push_back(x);
     }
     int64_t reference = 0;
-    if (!ReadInt(&reference, "the reference of vertex " + std::to_string(i + 1))) return false;
+    if (!scanner_.ReadInt(&reference, "the reference of vertex " + std::to_string(i + 1))) return false;
   }
   return true;
 }
@@ -158,12 +139,12 @@ bool MeditParser::ParseTetrahedra() {
   for (int64_t i = 0; i < count; ++i) {
     for (int j = 0; j < 4; ++j) {
       int64_t vertex = 0;
-      if (!ReadInt(&vertex, "a vertex of tetrahedron " + std::to_string(i + 1))) return false;
+      if (!scanner_.ReadInt(&vertex, "a vertex of tetrahedron " + std::to_string(i + 1))) return false;
       tets_.push_back(vertex);
     }
     tet_lines_.push_back(scanner_.line());
     int64_t reference = 0;
-    if (!ReadInt(&reference, "the reference of tetrahedron " + std::to_string(i + 1))) {
+    if (!scanner_.ReadInt(&reference, "the reference of tetrahedron " + std::to_string(i + 1))) {
       return false;
     }
   }
@@ -192,9 +173,9 @@ bool MeditParser::Parse(TetMesh* mesh, std::vector<std::string>* notes) {
     if (!ReadCount(section->name, section->tokens_each, &count)) return false;
     for (int64_t i = 0; i < count * section->tokens_each; ++i) {
       double ignored = 0;
-      if (!ReadDouble(&ignored, std::string("an entry of ") + section->name)) return false;
+      if (!scanner_.ReadDouble(&ignored, std::string("an entry of ") + section->name)) return false;
     }
-    skipped.push_back(source_ + ": skipped " + std::to_string(count) + " " + section->name);
+    skipped.push_back(scanner_.source() + ": skipped " + std::to_string(count) + " " + section->name);
   }
   if (!have_vertices_) return Fail("missing section Vertices");
   if (!have_tetrahedra_) return Fail("missing section Tetrahedra");
@@ -204,12 +185,9 @@ bool MeditParser::Parse(TetMesh* mesh, std::vector<std::string>* notes) {
     for (int j = 0; j < 4; ++j) {
       const int64_t vertex = tets_[4 * e + j];
       if (vertex < 1 || vertex > num_vertices) {
-        *error_ =
-            io_internal::AtLine(source_, tet_lines_[e],
-                                "tetrahedron " + std::to_string(e + 1) + " references vertex " +
-                                    std::to_string(vertex) + ", but there are " +
-                                    std::to_string(num_vertices) + " vertices (numbered from 1)");
-        return false;
+        return scanner_.FailAt(tet_lines_[e], "tetrahedron " + std::to_string(e + 1) + " references vertex " +
+                                                  std::to_string(vertex) + ", but there are " +
+                                                  std::to_string(num_vertices) + " vertices (numbered from 1)");
       }
       T(e, j) = static_cast<int>(vertex - 1);
     }

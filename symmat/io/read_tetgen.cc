@@ -12,48 +12,27 @@ namespace symmat {
 
 namespace {
 
-using io_internal::ParseDouble;
 using io_internal::ParseInt64;
 using io_internal::Quote;
-using io_internal::TextScanner;
 
-// Token reading with messages "name:line: ...".
-class TetgenScanner {
+// The checked reads of a TetGen file: messages "name:line: ...".
+class TetgenScanner : public io_internal::TokenReader {
  public:
   TetgenScanner(const std::string& bytes, const std::string& name, std::string* error)
-      : scanner_(bytes, '#'), name_(name), error_(error) {}
-
-  bool Fail(const std::string& message) {
-    *error_ = io_internal::AtLine(name_, scanner_.line(), message);
-    return false;
-  }
-
-  bool ReadInt(int64_t* value, const std::string& what) {
-    std::string_view token;
-    if (!scanner_.NextToken(&token)) return Fail("unexpected end of file, expected " + what);
-    if (!ParseInt64(token, value)) return Fail("expected " + what + ", found " + Quote(token));
-    return true;
-  }
+      : TokenReader(bytes, '#', name, error) {}
 
   // An optional integer on the current line; *value is left unchanged if there is none.
   bool ReadOptionalInt(int64_t* value, const std::string& what) {
     std::string_view token;
-    if (!scanner_.NextTokenOnLine(&token)) return true;
+    if (!NextTokenOnLine(&token)) return true;
     if (!ParseInt64(token, value)) return Fail("expected " + what + ", found " + Quote(token));
-    return true;
-  }
-
-  bool ReadDouble(double* value, const std::string& what) {
-    std::string_view token;
-    if (!scanner_.NextToken(&token)) return Fail("unexpected end of file, expected " + what);
-    if (!ParseDouble(token, value)) return Fail("expected " + what + ", found " + Quote(token));
     return true;
   }
 
   // Checks that `count` items of at least `min_bytes` each fit in the rest of the file.
   bool CheckCount(int64_t count, int64_t min_bytes, const std::string& what) {
     if (count < 0 || count > std::numeric_limits<int>::max() ||
-        static_cast<uint64_t>(count) > scanner_.remaining() / min_bytes) {
+        static_cast<uint64_t>(count) > remaining() / min_bytes) {
       return Fail(what + " " + std::to_string(count) + " is out of range for this file");
     }
     return true;
@@ -69,16 +48,9 @@ class TetgenScanner {
 
   bool ExpectEnd() {
     std::string_view token;
-    if (scanner_.NextToken(&token)) return Fail("unexpected " + Quote(token) + " after the data");
+    if (NextToken(&token)) return Fail("unexpected " + Quote(token) + " after the data");
     return true;
   }
-
-  int line() const { return scanner_.line(); }
-
- private:
-  TextScanner scanner_;
-  const std::string& name_;
-  std::string* error_;
 };
 
 bool ParseNodeFile(TetgenScanner* in, std::vector<double>* coordinates, int* base) {

@@ -100,5 +100,24 @@ std::string AtLine(const std::string& source, int line, const std::string& messa
   return source + ":" + std::to_string(line) + ": " + message;
 }
 
+bool TokenReader::FailAt(int line, const std::string& message) const {
+  *error_ = AtLine(source_, line, message);
+  return false;
+}
+
+bool TokenReader::ReadInt(int64_t* value, const std::string& what) {
+  std::string_view token;
+  if (!NextToken(&token)) return Fail("unexpected end of file, expected " + what);
+  if (!ParseInt64(token, value)) return Fail("expected " + what + ", found " + Quote(token));
+  return true;
+}
+
+bool TokenReader::ReadDouble(double* value, const std::string& what) {
+  std::string_view token;
+  if (!NextToken(&token)) return Fail("unexpected end of file, expected " + what);
+  if (!ParseDouble(token, value)) return Fail("expected " + what + ", found " + Quote(token));
+  return true;
+}
+
 }  // namespace io_internal
 }  // namespace symmat

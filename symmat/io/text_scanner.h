@@ -51,6 +51,27 @@ class TextScanner {
   int token_line_ = 1;
 };
 
+// A TextScanner that reads typed tokens and reports what it did not find as
+// "source:line: expected <what>, found <token>" (AtLine below) in *error.
+class TokenReader : public TextScanner {
+ public:
+  TokenReader(std::string_view bytes, char comment, const std::string& source, std::string* error)
+      : TextScanner(bytes, comment), source_(source), error_(error) {}
+
+  // Sets *error to "source:line: message", with the line of the last token (or the given
+  // one); returns false.
+  bool Fail(const std::string& message) const { return FailAt(line(), message); }
+  bool FailAt(int line, const std::string& message) const;
+  bool ReadInt(int64_t* value, const std::string& what);
+  bool ReadDouble(double* value, const std::string& what);
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::string* error_;
+};
+
 // Parse the whole token as a number; false if it is not one (or does not fit).
 bool ParseInt64(std::string_view token, int64_t* value);
 bool ParseDouble(std::string_view token, double* value);

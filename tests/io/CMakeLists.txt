@@ -5,4 +5,5 @@ symmat_add_test(test_io
   read_medit_test.cc
   read_mesh_test.cc
   read_tetgen_test.cc
+  text_scanner_test.cc
   vtu_test.cc)
