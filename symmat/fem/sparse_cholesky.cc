@@ -217,8 +217,9 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, commons[part]);
     ok[part] = x != nullptr && commons[part]->status >= CHOLMOD_OK;
     if (ok[part]) {
-      X->middleCols(first, last - first) = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-          static_cast<const double*>(x->x), B.rows(), last - first, Eigen::OuterStride<>(x->d));
+      X->middleCols(first, last - first) =
+          Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
+              static_cast<const double*>(x->x), B.rows(), last - first, Eigen::OuterStride<>(x->d));
     }
     if (x != nullptr) cholmod_free_dense(&x, commons[part]);
   }

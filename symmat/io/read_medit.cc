@@ -124,7 +124,9 @@ bool MeditParser::ParseVertices() {
       coordinates_.push_back(x);
     }
     int64_t reference = 0;
-    if (!scanner_.ReadInt(&reference, "the reference of vertex " + std::to_string(i + 1))) return false;
+    if (!scanner_.ReadInt(&reference, "the reference of vertex " + std::to_string(i + 1))) {
+      return false;
+    }
   }
   return true;
 }
@@ -139,7 +141,9 @@ bool MeditParser::ParseTetrahedra() {
   for (int64_t i = 0; i < count; ++i) {
     for (int j = 0; j < 4; ++j) {
       int64_t vertex = 0;
-      if (!scanner_.ReadInt(&vertex, "a vertex of tetrahedron " + std::to_string(i + 1))) return false;
+      if (!scanner_.ReadInt(&vertex, "a vertex of tetrahedron " + std::to_string(i + 1))) {
+        return false;
+      }
       tets_.push_back(vertex);
     }
     tet_lines_.push_back(scanner_.line());
@@ -175,7 +179,8 @@ bool MeditParser::Parse(TetMesh* mesh, std::vector<std::string>* notes) {
       double ignored = 0;
       if (!scanner_.ReadDouble(&ignored, std::string("an entry of ") + section->name)) return false;
     }
-    skipped.push_back(scanner_.source() + ": skipped " + std::to_string(count) + " " + section->name);
+    skipped.push_back(scanner_.source() + ": skipped " + std::to_string(count) + " " +
+                      section->name);
   }
   if (!have_vertices_) return Fail("missing section Vertices");
   if (!have_tetrahedra_) return Fail("missing section Tetrahedra");
@@ -185,9 +190,10 @@ bool MeditParser::Parse(TetMesh* mesh, std::vector<std::string>* notes) {
     for (int j = 0; j < 4; ++j) {
       const int64_t vertex = tets_[4 * e + j];
       if (vertex < 1 || vertex > num_vertices) {
-        return scanner_.FailAt(tet_lines_[e], "tetrahedron " + std::to_string(e + 1) + " references vertex " +
-                                                  std::to_string(vertex) + ", but there are " +
-                                                  std::to_string(num_vertices) + " vertices (numbered from 1)");
+        return scanner_.FailAt(tet_lines_[e],
+                               "tetrahedron " + std::to_string(e + 1) + " references vertex " +
+                                   std::to_string(vertex) + ", but there are " +
+                                   std::to_string(num_vertices) + " vertices (numbered from 1)");
       }
       T(e, j) = static_cast<int>(vertex - 1);
     }

@@ -2,7 +2,6 @@
 
 #include <glog/logging.h>
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <Eigen/Cholesky>

@@ -39,7 +39,8 @@ TEST(TokenReader, NamesTheSourceTheLineAndWhatItExpected) {
   EXPECT_FALSE(in.ReadDouble(&x, "a coordinate"));
   EXPECT_EQ(error, "part.node:2: expected a coordinate, found 'abc'");
   EXPECT_FALSE(in.ReadDouble(&x, "a coordinate"));
-  EXPECT_EQ(error, "part.node:3: unexpected end of file, expected a coordinate");  // the line after the last
+  // At the end of the file, the line after the last one.
+  EXPECT_EQ(error, "part.node:3: unexpected end of file, expected a coordinate");
   EXPECT_FALSE(in.FailAt(1, "the count is wrong"));
   EXPECT_EQ(error, "part.node:1: the count is wrong");
 }
