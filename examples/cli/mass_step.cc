@@ -67,10 +67,7 @@ bool RunMassStep(const LoadedScene& scene, const Eigen::VectorXd& s, const std::
   const double max_a_change = after.max_acceleration / before.max_acceleration - 1;
   const double per_load_a_change = LargestPerLoadAccelerationChange(before, after);
   const double mass_change = after.free_mass / before.free_mass - 1;
-  double omega_change = 0;
-  for (int k = 0; k < num_frequencies; ++k) {
-    omega_change = std::max(omega_change, std::abs(after.omega[k] / before.omega[k] - 1));
-  }
+  const double omega_change = LargestFrequencyChange(before, after);
   std::printf("held-out random loads: median %.3fx, worst %.3fx; max |a| %+.3f%% (each load's within %.3f%%); "
               "free-node mass %+.2e; 5 lowest eigenfrequencies within %.3f%%\n",
               Median(held_out), worst, 100 * max_a_change, 100 * per_load_a_change, mass_change, 100 * omega_change);

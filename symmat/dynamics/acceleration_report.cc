@@ -35,4 +35,8 @@ double LargestPerLoadAccelerationChange(const MassStateReport& before, const Mas
   return change;
 }
 
+double LargestFrequencyChange(const MassStateReport& before, const MassStateReport& after) {
+  return (after.omega.array() / before.omega.array() - 1).abs().maxCoeff();
+}
+
 }  // namespace symmat

@@ -33,6 +33,10 @@ bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const E
 // |a| over all loads, which only sees the load with the largest accelerations.
 double LargestPerLoadAccelerationChange(const MassStateReport& before, const MassStateReport& after);
 
+// The largest relative change of the reported eigenfrequencies: max_k abs(omega_k(after) /
+// omega_k(before) - 1).
+double LargestFrequencyChange(const MassStateReport& before, const MassStateReport& after);
+
 }  // namespace symmat
 
 #endif  // SYMMAT_DYNAMICS_ACCELERATION_REPORT_H_

@@ -80,7 +80,7 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s, const MassPar
       ratios.push_back(reference.loads[j].l2_rel / std::max(state.loads[j].l2_rel, 1e-300));
     }
     const double worst = *std::min_element(ratios.begin(), ratios.end());
-    const double frequency_change = (state.omega.array() / reference.omega.array() - 1).abs().maxCoeff();
+    const double frequency_change = LargestFrequencyChange(reference, state);
     const double acceleration_change = LargestPerLoadAccelerationChange(reference, state);
     if (options.progress) {
       std::fprintf(stderr, "mass safeguard t = %.2f: validation median %.3fx worst %.3fx, eigenfrequencies %.2f%%, "

@@ -233,6 +233,14 @@ TEST(LargestPerLoadAccelerationChange, SeesTheLoadWhoseLargestAccelerationMovesM
   EXPECT_EQ(LargestPerLoadAccelerationChange(before, before), 0.0);
 }
 
+TEST(LargestFrequencyChange, IsTheLargestRelativeChangeOfOneFrequency) {
+  MassStateReport before, after;
+  before.omega = Eigen::Vector3d(1.0, 2.0, 4.0);
+  after.omega = Eigen::Vector3d(1.01, 1.9, 4.0);  // +1%, -5%, 0
+  EXPECT_NEAR(LargestFrequencyChange(before, after), 0.05, 1e-12);
+  EXPECT_EQ(LargestFrequencyChange(before, before), 0.0);
+}
+
 TEST(OptimizeMass, RejectsBadOptionsNamingThem) {
   DynamicsScene scene;
   const Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.mesh.num_tets());
