@@ -37,6 +37,8 @@ COMMITTED=(
   "star6_graded_4k    star6_graded     0.1"
   "gear5_graded_5k    gear5_graded     0.11"
   "bracket_graded_3k  bracket_graded   0.12"
+  "star7_tilted_4k    star7_tilted     0.1"
+  "bracket_oblique_2k bracket_oblique  0.12"
 )
 
 # scaling series: h values giving about 1k 3k 12k 50k 100k 200k tets

@@ -9,6 +9,11 @@
 // Points on the domain's boundary (a mirror plane, a rotation axis, a seam between wedges) are
 // shared with other domains. Multiplicity() counts how many orbit points are equally near: a
 // sample there gets 1/multiplicity of its area, so the weights over all domains add up once.
+//
+// The seed's direction from the centre is fixed in the coordinate frame, so a rotated copy of a
+// part gets its Omega_1 on another piece of the mesh. Measures sampled on Omega_1 depend on that
+// choice on an asymmetric mesh: on cross_2k turned by 0.7 rad about (1, 2, 3), the l2_rel of five
+// loads moved by 8-20%; the per-node deviation field (every node, every group element) does not.
 #ifndef SYMMAT_SYMMETRY_FUNDAMENTAL_DOMAIN_H_
 #define SYMMAT_SYMMETRY_FUNDAMENTAL_DOMAIN_H_
 
