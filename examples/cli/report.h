@@ -13,8 +13,10 @@
 namespace symmat {
 namespace cli {
 
-// {"mean_rel", "l2_rel", "max_rel", "mean_rel_volume", "l2_rel_volume", "max_displacement",
-//  "histogram": {"max", "counts"}}: mean_rel and l2_rel on the paper's boundary samples.
+// {"mean_rel", "l2_rel", "max_rel", "mean_rel_all", "l2_rel_all", "mean_rel_volume",
+//  "l2_rel_volume", "max_displacement", "histogram": {"max", "counts"}}: mean_rel and l2_rel on
+//  the paper's boundary samples (Omega_1), *_all on every boundary node of the mesh (the same
+//  measure for every choice of Omega_1 at once), *_volume on every node of Omega_1.
 nlohmann::json EvaluationToJson(const LoadEvaluation& evaluation);
 
 // Mesh, symmetry and setup facts shared by every report.

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -70,14 +71,27 @@ bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* erro
     *error = "--material: " + *error;
     return false;
   }
-  if (material_mesh.num_tets() != num_tets || material_mesh.num_nodes() != num_nodes ||
-      (material_mesh.T.array() != scene->mesh.T.array()).any()) {
+  if (material_mesh.num_tets() != num_tets || material_mesh.num_nodes() != num_nodes) {
     std::ostringstream msg;
     msg << "--material=" << path << ": its mesh (" << material_mesh.num_nodes() << " nodes, "
         << material_mesh.num_tets() << " tets) is not the input mesh (" << num_nodes << " nodes, "
-        << num_tets << " tets, same connectivity required)";
+        << num_tets << " tets, same elements required)";
     *error = msg.str();
     return false;
+  }
+  // Element by element the same four nodes; their order may differ (a reader reorients
+  // inverted tets by swapping two of them).
+  for (int e = 0; e < num_tets; ++e) {
+    Eigen::Vector4i a = material_mesh.T.row(e).transpose(), b = scene->mesh.T.row(e).transpose();
+    std::sort(a.data(), a.data() + 4);
+    std::sort(b.data(), b.data() + 4);
+    if (a != b) {
+      std::ostringstream msg;
+      msg << "--material=" << path << ": element " << e << " has the nodes " << a.transpose()
+          << " there and " << b.transpose() << " in the input mesh (same elements required)";
+      *error = msg.str();
+      return false;
+    }
   }
   const VtuField* s = FindField(cell_data, "stiffness_scale");
   if (s == nullptr || s->values.cols() != 1) {

@@ -11,6 +11,7 @@ bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eig
     LoadEvaluation& e = (*evaluations)[j];
     e.displacement = U.col(j);
     e.boundary = MeasureAsymmetry(setup.boundary_operator(), e.displacement);
+    e.all_boundary = MeasureAsymmetry(setup.all_boundary_operator(), e.displacement);
     e.volume = MeasureAsymmetry(setup.volume_operator(), e.displacement);
     e.deviation = NodalDeviation(setup.node_operator(), e.displacement);
   }

@@ -14,8 +14,9 @@
 namespace symmat {
 
 struct LoadEvaluation {
-  AsymmetryMetrics boundary;  // the paper's samples: boundary nodes of Omega_1
-  AsymmetryMetrics volume;    // every node of Omega_1
+  AsymmetryMetrics boundary;      // the paper's samples: boundary nodes of Omega_1
+  AsymmetryMetrics all_boundary;  // every boundary node of the mesh (any choice of Omega_1)
+  AsymmetryMetrics volume;        // every node of Omega_1
   Eigen::VectorXd displacement;  // 3 #V
   Eigen::VectorXd deviation;     // #V per-node deviation (largest over the group elements)
 };

@@ -195,7 +195,11 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   AsymmetryOperatorOptions options;
   options.samples = SampleSet::kBoundaryNodes;
   setup->boundary_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  options.restrict_to_domain = false;
+  setup->all_boundary_operator_ =
+      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   options.samples = SampleSet::kAllNodes;
+  options.restrict_to_domain = true;
   setup->volume_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   options.restrict_to_domain = false;
   setup->node_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);

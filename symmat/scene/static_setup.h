@@ -4,11 +4,13 @@
 //   ConstraintModel::kPointPairs, those nodes and their images held by springs) -> free-dof map
 //   -> element stiffnesses and the scatter map of K(s) -> point locator -> asymmetry operators.
 //
-// Three operators serve three purposes: boundary_operator() samples the boundary nodes of
+// Four operators serve four purposes: boundary_operator() samples the boundary nodes of
 // Omega_1 (the paper's measurement, used for the reported mean_rel and l2_rel);
-// volume_operator() samples every node of Omega_1 (the default training samples, and the
-// *_volume metrics); node_operator() samples every node of the mesh (the per-node deviation
-// written for ParaView).
+// all_boundary_operator() samples every boundary node of the mesh (the same measurement for
+// every choice of Omega_1 at once, which does not depend on where the fundamental domain falls:
+// the *_all metrics); volume_operator() samples every node of Omega_1 (the default training
+// samples, and the *_volume metrics); node_operator() samples every node of the mesh (the
+// per-node deviation written for ParaView).
 //
 // Create() rejects input a user can get wrong: a group that is not a group, a mesh whose boundary
 // is far from invariant under it (an error above 5% of the bounding-box diagonal, a warning
@@ -78,6 +80,7 @@ class StaticSetup {
   const StiffnessAssembler& assembler() const { return *assembler_; }
   const PointLocator& locator() const { return *locator_; }
   const AsymmetryOperator& boundary_operator() const { return boundary_operator_; }
+  const AsymmetryOperator& all_boundary_operator() const { return all_boundary_operator_; }
   const AsymmetryOperator& volume_operator() const { return volume_operator_; }
   const AsymmetryOperator& node_operator() const { return node_operator_; }
   const Eigen::VectorXd& nodal_volumes() const { return nodal_volumes_; }
@@ -101,7 +104,7 @@ class StaticSetup {
   std::vector<PointConstraint> constraint_points_;
   std::unique_ptr<StiffnessAssembler> assembler_;
   std::unique_ptr<PointLocator> locator_;
-  AsymmetryOperator boundary_operator_, volume_operator_, node_operator_;
+  AsymmetryOperator boundary_operator_, all_boundary_operator_, volume_operator_, node_operator_;
   Eigen::VectorXd nodal_volumes_, tet_volumes_;
   double boundary_symmetry_defect_ = 0;
 };

@@ -13,7 +13,8 @@
 // The seed's direction from the centre is fixed in the coordinate frame, so a rotated copy of a
 // part gets its Omega_1 on another piece of the mesh. Measures sampled on Omega_1 depend on that
 // choice on an asymmetric mesh: on cross_2k turned by 0.7 rad about (1, 2, 3), the l2_rel of five
-// loads moved by 8-20%; the per-node deviation field (every node, every group element) does not.
+// loads moved by 8-20%. The per-node deviation field and the *_all measures of the reports (every
+// boundary node of the mesh as a sample, StaticSetup::all_boundary_operator()) do not.
 #ifndef SYMMAT_SYMMETRY_FUNDAMENTAL_DOMAIN_H_
 #define SYMMAT_SYMMETRY_FUNDAMENTAL_DOMAIN_H_
 

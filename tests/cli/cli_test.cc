@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -372,6 +373,37 @@ TEST_F(CliTest, AMaterialOfAnotherMeshIsRejectedNamingTheFile) {
   // The box's own material is accepted.
   const RunResult ok = RunProgram(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+// The box mesh with its first two tets rewritten by `edit` (it gets their two lines of "a b c d 0").
+std::string BoxMeditWithFirstTets(const std::function<std::string(const std::string&, const std::string&)>& edit) {
+  const std::string mesh = BoxMedit();
+  const size_t first = mesh.find('\n', mesh.find("Tetrahedra\n") + 11) + 1;
+  const size_t second = mesh.find('\n', first) + 1;
+  const size_t third = mesh.find('\n', second) + 1;
+  return mesh.substr(0, first) +
+         edit(mesh.substr(first, second - first), mesh.substr(second, third - second)) +
+         mesh.substr(third);
+}
+
+TEST_F(CliTest, AMaterialIsMatchedElementByElementWhateverTheOrderOfTheirNodes) {
+  WriteFile(Path("box.mesh"), BoxMedit());
+  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("m.vtu")));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  // The first tet's nodes turned cyclically (a b c -> b c a keeps its orientation): accepted.
+  WriteFile(Path("turned.mesh"), BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) {
+              std::istringstream in(t0);
+              std::string a, b, c, d;
+              in >> a >> b >> c >> d;
+              return b + " " + c + " " + a + " " + d + " 0\n" + t1;
+            }));
+  const RunResult turned = RunProgram(kEval, BoxScene("turned.mesh") + " --material=" + Quote(Path("m.vtu")));
+  EXPECT_EQ(turned.exit_code, 0) << turned.output;
+  // The first two tets listed the other way round: rejected, naming the element.
+  WriteFile(Path("swapped.mesh"),
+            BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) { return t1 + t0; }));
+  ExpectFailure(kEval, BoxScene("swapped.mesh") + " --material=" + Quote(Path("m.vtu")),
+                {"--material", "m.vtu", "element 0"});
 }
 
 TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {

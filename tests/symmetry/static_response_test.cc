@@ -62,6 +62,7 @@ void ExpectSymmetricResponse(const TetMesh& mesh, const SymmetryGroup& group,
     EXPECT_GT(evaluations[j].boundary.max_displacement, 0) << names[j];
     EXPECT_LT(evaluations[j].boundary.l2_rel, 1e-10) << group.Name() << " " << names[j];
     EXPECT_LT(evaluations[j].volume.l2_rel, 1e-10) << group.Name() << " " << names[j];
+    EXPECT_LT(evaluations[j].all_boundary.l2_rel, 1e-10) << group.Name() << " " << names[j];
     EXPECT_LT(evaluations[j].boundary.mean_rel, 1e-10) << group.Name() << " " << names[j];
     EXPECT_LT(evaluations[j].deviation.maxCoeff(),
               1e-10 * evaluations[j].boundary.max_displacement);
@@ -128,17 +129,19 @@ TEST(StaticResponse, IsClearlyAsymmetricOnTheAsymmetricGmshCuboid) {
   for (size_t j = 0; j < names.size(); ++j) {
     EXPECT_GT(evaluations[j].boundary.l2_rel, 1e-4) << names[j];
     EXPECT_GT(evaluations[j].volume.l2_rel, 1e-4) << names[j];
+    EXPECT_GT(evaluations[j].all_boundary.l2_rel, 1e-4) << names[j];
     EXPECT_LT(evaluations[j].boundary.l2_rel, 0.5) << names[j];
   }
 }
 
 // The response to a load is a property of the part, not of where it sits. Moving the mesh, the
 // group's axis and the fixed cylinder by one rigid motion x -> R x + t moves the displacements
-// with it (u -> R u) and leaves every node's deviation unchanged. The sampled measures stay the
-// same under a translation; a rotation also turns the part against the seed direction of the
-// fundamental domain (fundamental_domain.h), so Omega_1 then covers another part of the mesh and
-// they are not compared. The loads are built from distances to the axis only (random: and bump:
-// use the coordinates' bounding box, which a rotation changes).
+// with it (u -> R u) and leaves every node's deviation and the measures on every boundary node
+// unchanged. The measures on Omega_1 stay the same under a translation; a rotation also turns the
+// part against the seed direction of the fundamental domain (fundamental_domain.h), so Omega_1
+// then covers another part of the mesh and they change (by 8-20% here). The loads are built from
+// distances to the axis only (random: and bump: use the coordinates' bounding box, which a
+// rotation changes).
 struct MovedScene {
   TetMesh mesh;
   CyclicRotation group;
@@ -200,6 +203,7 @@ TEST(StaticResponse, MovesWithARigidMotionOfTheWholeScene) {
     EXPECT_GT(before[j].boundary.l2_rel, 1e-3) << names[j];
     ExpectSameMeasures(after_translation[j].boundary, before[j].boundary, names[j]);
     ExpectSameMeasures(after_translation[j].volume, before[j].volume, names[j]);
+    ExpectSameMeasures(after_motion[j].all_boundary, before[j].all_boundary, names[j]);
     const Eigen::VectorXd& u_moved = after_motion[j].displacement;
     double worst = 0;
     for (int n = 0; n < mesh.num_nodes(); ++n) {
