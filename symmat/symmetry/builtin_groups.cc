@@ -39,6 +39,11 @@ Isometry RotationIsometry(const Eigen::Vector3d& point, const Eigen::Vector3d& a
   return g;
 }
 
+Eigen::Vector3d AngleReference(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d e = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return Unit(e - axis.dot(e) * axis);
+}
+
 Reflection::Reflection(const Eigen::Vector3d& point, const Eigen::Vector3d& normal)
     : point_(point), normal_(Unit(normal)) {}
 
@@ -61,6 +66,11 @@ std::vector<Isometry> CyclicRotation::NonIdentityElements() const {
   return elements;
 }
 
+std::optional<Eigen::Vector3d> CyclicRotation::DomainDirection() const {
+  // The middle of the sector 0 <= theta <= 2 pi / n.
+  return Eigen::AngleAxisd(M_PI / n_, axis_) * AngleReference(axis_);
+}
+
 std::string CyclicRotation::Name() const {
   return "cyclic:" + Vec(point_) + ":" + Vec(axis_) + ":" + std::to_string(n_);
 }
@@ -78,6 +88,12 @@ std::vector<Isometry> Dihedral::NonIdentityElements() const {
   elements.push_back(mirror);
   for (int k = 1; k < n_; ++k) elements.push_back(elements[k - 1].Compose(mirror));
   return elements;
+}
+
+std::optional<Eigen::Vector3d> Dihedral::DomainDirection() const {
+  // The middle of the sector between the mirror of normal m (theta = 0 along a x m) and the next
+  // mirror at theta = pi / n.
+  return Eigen::AngleAxisd(M_PI / (2 * n_), axis_) * Unit(axis_.cross(mirror_normal_));
 }
 
 std::string Dihedral::Name() const {

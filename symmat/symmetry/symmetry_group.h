@@ -15,6 +15,7 @@
 #ifndef SYMMAT_SYMMETRY_SYMMETRY_GROUP_H_
 #define SYMMAT_SYMMETRY_SYMMETRY_GROUP_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ class SymmetryGroup {
   virtual std::vector<Isometry> NonIdentityElements() const = 0;
   // A short human-readable description, used in reports.
   virtual std::string Name() const = 0;
+  // Where the fundamental domain Omega_1 lies: a direction from the group's centre into its
+  // middle (FundamentalDomain puts its seed there). The built-ins follow METHOD.md section 3;
+  // the default, no preference, lets FundamentalDomain pick a generic direction.
+  virtual std::optional<Eigen::Vector3d> DomainDirection() const { return std::nullopt; }
 };
 
 // Checks that every T is orthogonal (|T^T T - I| <= tolerance), that no element is the identity

@@ -1,9 +1,10 @@
 #include "symmat/symmetry/fundamental_domain.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <memory>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "symmat/symmetry/builtin_groups.h"
 #include "tests/symmetry/symmetric_meshes.h"
@@ -21,7 +22,8 @@ std::vector<std::unique_ptr<SymmetryGroup>> SomeGroups() {
     groups.push_back(std::make_unique<CyclicRotation>(p, Eigen::Vector3d(0.3, 0, 1), n));
   }
   for (int n = 2; n <= 5; ++n) {
-    groups.push_back(std::make_unique<Dihedral>(p, Eigen::Vector3d(0, 0, 1), n, Eigen::Vector3d(1, 0, 0)));
+    groups.push_back(
+        std::make_unique<Dihedral>(p, Eigen::Vector3d(0, 0, 1), n, Eigen::Vector3d(1, 0, 0)));
   }
   groups.push_back(std::make_unique<testing::TwoPerpendicularMirrors>());
   return groups;
@@ -29,7 +31,8 @@ std::vector<std::unique_ptr<SymmetryGroup>> SomeGroups() {
 
 // sum over g in G of [g(x) in the domain] / multiplicity(g(x)): 1 when the domains tile space
 // and shared points split their weight.
-double OrbitCoverage(const FundamentalDomain& domain, const SymmetryGroup& group, const Eigen::Vector3d& x) {
+double OrbitCoverage(const FundamentalDomain& domain, const SymmetryGroup& group,
+                     const Eigen::Vector3d& x) {
   double coverage = 0;
   for (const Isometry& g : AllElements(group)) {
     const int m = domain.Multiplicity(g.Apply(x));
@@ -60,6 +63,48 @@ TEST(FundamentalDomain, HoldsExactlyOneMemberOfEveryGenericOrbit) {
   }
 }
 
+// The built-in groups put Omega_1 where METHOD.md section 3 says (builtin_groups.h).
+TEST(FundamentalDomain, LiesWhereMethodSaysForTheBuiltInGroups) {
+  const Eigen::Vector3d p(0.1, -0.2, 0.3);
+  // A mirror: the side its normal points to.
+  const Eigen::Vector3d normal = Eigen::Vector3d(-1, 0.5, 0).normalized();
+  const Reflection mirror(p, normal);
+  const FundamentalDomain half(mirror, GroupCentre(mirror, Eigen::Vector3d::Zero()), 4.0);
+  EXPECT_TRUE(half.Contains(p + 0.1 * normal + Eigen::Vector3d(0, 0, 1)));
+  EXPECT_FALSE(half.Contains(p - 0.1 * normal + Eigen::Vector3d(0, 0, 1)));
+
+  // Point at angle theta (degrees) about `axis` through p from `reference`, at radius 1.
+  auto at = [&p](const Eigen::Vector3d& axis, const Eigen::Vector3d& reference, double theta) {
+    return Eigen::Vector3d(p + 0.2 * axis +
+                           Eigen::AngleAxisd(theta * M_PI / 180, axis) * reference);
+  };
+  // C_4 about z: theta = atan2(y, x) in [0, 90] degrees.
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  EXPECT_TRUE(AngleReference(z).isApprox(Eigen::Vector3d::UnitX()));
+  const CyclicRotation c4(p, z, 4);
+  const FundamentalDomain quarter(c4, GroupCentre(c4, Eigen::Vector3d::Zero()), 4.0);
+  for (double theta : {2.0, 45.0, 88.0})
+    EXPECT_TRUE(quarter.Contains(at(z, Eigen::Vector3d::UnitX(), theta)));
+  for (double theta : {-2.0, 92.0, 200.0})
+    EXPECT_FALSE(quarter.Contains(at(z, Eigen::Vector3d::UnitX(), theta)));
+  // C_5 about a tilted axis: [0, 72] degrees from the projection of e_x.
+  const Eigen::Vector3d tilted = Eigen::Vector3d(0.3, 0, 1).normalized();
+  const Eigen::Vector3d reference = AngleReference(tilted);
+  EXPECT_NEAR(reference.dot(tilted), 0, 1e-15);
+  EXPECT_GT(reference.x(), 0.9);
+  const CyclicRotation c5(p, tilted, 5);
+  const FundamentalDomain fifth(c5, GroupCentre(c5, Eigen::Vector3d::Zero()), 4.0);
+  for (double theta : {2.0, 70.0}) EXPECT_TRUE(fifth.Contains(at(tilted, reference, theta)));
+  for (double theta : {-2.0, 74.0}) EXPECT_FALSE(fifth.Contains(at(tilted, reference, theta)));
+  // D_3 about z with the mirror of normal e_x: [0, 60] degrees from a x m = e_y.
+  const Dihedral d3(p, z, 3, Eigen::Vector3d::UnitX());
+  const FundamentalDomain sixth(d3, GroupCentre(d3, Eigen::Vector3d::Zero()), 4.0);
+  for (double theta : {2.0, 58.0})
+    EXPECT_TRUE(sixth.Contains(at(z, Eigen::Vector3d::UnitY(), theta)));
+  for (double theta : {-2.0, 62.0})
+    EXPECT_FALSE(sixth.Contains(at(z, Eigen::Vector3d::UnitY(), theta)));
+}
+
 TEST(FundamentalDomain, GivesPointsOnAMirrorPlaneMultiplicityTwo) {
   const Eigen::Vector3d p(0.1, -0.2, 0.3), normal = Eigen::Vector3d(1, 0.5, 0).normalized();
   const Reflection mirror(p, normal);
@@ -84,7 +129,8 @@ TEST(FundamentalDomain, GivesPointsOnARotationAxisMultiplicityN) {
     const CyclicRotation group(p, axis, n);
     const Dihedral dihedral(p, axis, n, axis.cross(Eigen::Vector3d::UnitY()));
     const FundamentalDomain domain(group, GroupCentre(group, Eigen::Vector3d::Zero()), 4.0);
-    const FundamentalDomain dihedral_domain(dihedral, GroupCentre(dihedral, Eigen::Vector3d::Zero()), 4.0);
+    const FundamentalDomain dihedral_domain(dihedral,
+                                            GroupCentre(dihedral, Eigen::Vector3d::Zero()), 4.0);
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::Vector3d x = p + u(rng) * axis;
       EXPECT_EQ(domain.Multiplicity(x), n) << "C" << n;

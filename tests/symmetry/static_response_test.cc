@@ -139,7 +139,7 @@ TEST(StaticResponse, IsClearlyAsymmetricOnTheAsymmetricGmshCuboid) {
 // with it (u -> R u) and leaves every node's deviation and the measures on every boundary node
 // unchanged. The measures on Omega_1 stay the same under a translation; a rotation also turns the
 // part against the seed direction of the fundamental domain (fundamental_domain.h), so Omega_1
-// then covers another part of the mesh and they change (by 8-20% here). The loads are built from
+// then covers another part of the mesh and they change (by 5-14% here). The loads are built from
 // distances to the axis only (random: and bump: use the coordinates' bounding box, which a
 // rotation changes).
 struct MovedScene {
