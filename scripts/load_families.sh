@@ -19,18 +19,4 @@ for s in "${scenes[@]}"; do
   "$bin" --scene="scenes/$s.json" --progress=false --load="$loads" --num_held_out=0 --report="$out/$s.json" \
     > "$out/$s.log" 2>&1 || { echo "symmat_optimize failed on $s, see $out/$s.log" >&2; exit 1; }
 done
-python3 - "$out" "${scenes[@]}" <<'PY'
-import json, os, statistics, sys
-folder, scenes = sys.argv[1], sys.argv[2:]
-families = ["band", "bump", "tip"]
-print("| scene | " + " | ".join("%s: median, worst, worse" % f for f in families) + " |")
-print("|---|" + "---|" * len(families))
-for scene in scenes:
-    with open(os.path.join(folder, scene + ".json")) as f:
-        loads = json.load(f)["loads"]
-    cells = []
-    for family in families:
-        r = [v["l2_rel_reduction"] for k, v in loads.items() if k.split(":")[0] == family]
-        cells.append("%.1fx, %.2fx, %d of %d" % (statistics.median(r), min(r), sum(x < 1 for x in r), len(r)))
-    print("| %s | %s |" % (scene, " | ".join(cells)))
-PY
+python3 benchmarks/acceptance/families_table.py "$out" "${scenes[@]}"

@@ -83,7 +83,7 @@ def main():
     args = args[:args.index("--")] if "--" in args else args
     if len(args) < 2:
         sys.exit(__doc__)
-    out, scenes = args[0], args[1:]
+    out, scenes = os.path.abspath(args[0]), args[1:]
     os.makedirs(out, exist_ok=True)
     print("| scene | sector | median reduction | worst | named loads |")
     print("|---|---|---|---|---|")

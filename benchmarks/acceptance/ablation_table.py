@@ -5,30 +5,27 @@ median l2_rel reduction over the held-out loads and the worst one.
 usage: ablation_table.py REPORT_DIR SCENE...
 """
 import glob
-import json
 import os
-import statistics
 import sys
+
+from reports import held_out_loads, markdown_header, markdown_row, read_report, spread
 
 
 def main():
     folder, scenes = sys.argv[1], sys.argv[2:]
     configs = sorted({os.path.basename(p).split("__")[0] for p in glob.glob(os.path.join(folder, "*__*.json"))})
-    print("| configuration | " + " | ".join(scenes) + " | loads worse |")
-    print("|---" * (len(scenes) + 2) + "|")
+    print(markdown_header(["configuration"] + scenes + ["loads worse"]))
     for c in configs:
         cells, worse = [], 0
         for s in scenes:
-            path = os.path.join(folder, "%s__%s.json" % (c, s))
-            if not os.path.exists(path):
+            name = "%s__%s" % (c, s)
+            if not os.path.exists(os.path.join(folder, name + ".json")):
                 cells.append("n/a")
                 continue
-            with open(path) as f:
-                loads = json.load(f)["loads"]
-            ratios = [v["l2_rel_reduction"] for v in loads.values() if v["held_out"]]
-            worse += sum(1 for r in ratios if r < 1)
-            cells.append("%.1fx (worst %.2fx)" % (statistics.median(ratios), min(ratios)))
-        print("| %s | %s | %d |" % (c, " | ".join(cells), worse))
+            median, worst, scene_worse = spread([v["l2_rel_reduction"] for v in held_out_loads(read_report(folder, name)).values()])
+            worse += scene_worse
+            cells.append("%.1fx (worst %.2fx)" % (median, worst))
+        print(markdown_row([c] + cells + [worse]))
 
 
 if __name__ == "__main__":
