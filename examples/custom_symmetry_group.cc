@@ -8,6 +8,7 @@
 //
 //   custom_symmetry_group [--mesh=scenes/cuboid_5k.msh] [--max_iterations=100]
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ class TwoMirrors : public symmat::SymmetryGroup {
     return {mx, my, mx.Compose(my)};
   }
   std::string Name() const override { return "two mirrors x = 0 and y = 0"; }
+  // Optional: where the fundamental domain lies (here the quarter x >= 0, y >= 0). Without it
+  // symmat picks a generic direction, which gives some quarter.
+  std::optional<Eigen::Vector3d> DomainDirection() const override { return Eigen::Vector3d(1, 1, 0); }
 };
 
 int Fail(const std::string& message) {

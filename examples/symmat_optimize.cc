@@ -231,16 +231,18 @@ int main(int argc, char** argv) {
   // ratio: l2_rel before / after on Omega_1's boundary samples; ratio_all: the same on every
   // boundary node of the mesh (any choice of Omega_1).
   std::vector<double> ratios, held_out_ratios, ratios_all;
-  std::printf("%-14s %12s %12s %9s   %12s %12s %10s\n", "load", "l2_rel before", "l2_rel after", "ratio",
-              "mean_rel bef", "mean_rel aft", "all-domain");
+  std::printf("%-14s %12s %12s %9s   %12s %12s %10s\n", "load", "l2_rel before", "l2_rel after",
+              "ratio", "mean_rel bef", "mean_rel aft", "all-domain");
   for (size_t j = 0; j < names.size(); ++j) {
     const double ratio = before[j].boundary.l2_rel / std::max(after[j].boundary.l2_rel, 1e-300);
-    const double ratio_all = before[j].all_boundary.l2_rel / std::max(after[j].all_boundary.l2_rel, 1e-300);
+    const double ratio_all =
+        before[j].all_boundary.l2_rel / std::max(after[j].all_boundary.l2_rel, 1e-300);
     ratios.push_back(ratio);
     ratios_all.push_back(ratio_all);
     if (j >= num_named) held_out_ratios.push_back(ratio);
-    std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(), before[j].boundary.l2_rel,
-                after[j].boundary.l2_rel, ratio, before[j].boundary.mean_rel, after[j].boundary.mean_rel, ratio_all);
+    std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(),
+                before[j].boundary.l2_rel, after[j].boundary.l2_rel, ratio,
+                before[j].boundary.mean_rel, after[j].boundary.mean_rel, ratio_all);
     const bool guarded = std::find(options.guard_loads.begin(), options.guard_loads.end(), names[j]) !=
                          options.guard_loads.end();
     report["loads"][names[j]] = {{"held_out", (j >= num_named || !train_on_loads) && !guarded},
@@ -254,15 +256,17 @@ int main(int argc, char** argv) {
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
   };
-  auto smallest = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); };
+  auto smallest = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  };
   const double worst = smallest(ratios), worst_all = smallest(ratios_all);
   report["summary"] = {{"median_l2_rel_reduction", median(ratios)},
                        {"median_l2_rel_reduction_held_out_random", median(held_out_ratios)},
                        {"worst_l2_rel_reduction", worst},
                        {"median_l2_rel_all_reduction", median(ratios_all)},
                        {"worst_l2_rel_all_reduction", worst_all}};
-  std::printf("median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; on every boundary node: median "
-              "%.2fx, worst %.2fx\n",
+  std::printf("median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
+              "on every boundary node: median %.2fx, worst %.2fx\n",
               median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all);
 
   if (!FLAGS_output.empty()) {

@@ -75,9 +75,11 @@ bool WriteResultVtu(const std::string& path, const LoadedScene& scene, const Eig
 }
 
 void PrintEvaluation(const std::string& name, const LoadEvaluation& e) {
-  std::printf("  %-14s mean_rel %.4e  l2_rel %.4e  (all domains: l2_rel %.4e; volume: mean_rel %.4e  l2_rel %.4e)\n",
-              name.c_str(), e.boundary.mean_rel, e.boundary.l2_rel, e.all_boundary.l2_rel, e.volume.mean_rel,
-              e.volume.l2_rel);
+  std::printf(
+      "  %-14s mean_rel %.4e  l2_rel %.4e  (all domains: l2_rel %.4e; volume: mean_rel %.4e  "
+      "l2_rel %.4e)\n",
+      name.c_str(), e.boundary.mean_rel, e.boundary.l2_rel, e.all_boundary.l2_rel,
+      e.volume.mean_rel, e.volume.l2_rel);
 }
 
 }  // namespace cli

@@ -40,7 +40,8 @@ Isometry RotationIsometry(const Eigen::Vector3d& point, const Eigen::Vector3d& a
 }
 
 Eigen::Vector3d AngleReference(const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d e = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e =
+      std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return Unit(e - axis.dot(e) * axis);
 }
 

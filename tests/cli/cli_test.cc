@@ -375,8 +375,9 @@ TEST_F(CliTest, AMaterialOfAnotherMeshIsRejectedNamingTheFile) {
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
-// The box mesh with its first two tets rewritten by `edit` (it gets their two lines of "a b c d 0").
-std::string BoxMeditWithFirstTets(const std::function<std::string(const std::string&, const std::string&)>& edit) {
+// The box mesh with its first two tets rewritten by `edit` (given their lines "a b c d 0").
+std::string BoxMeditWithFirstTets(
+    const std::function<std::string(const std::string&, const std::string&)>& edit) {
   const std::string mesh = BoxMedit();
   const size_t first = mesh.find('\n', mesh.find("Tetrahedra\n") + 11) + 1;
   const size_t second = mesh.find('\n', first) + 1;
@@ -388,20 +389,24 @@ std::string BoxMeditWithFirstTets(const std::function<std::string(const std::str
 
 TEST_F(CliTest, AMaterialIsMatchedElementByElementWhateverTheOrderOfTheirNodes) {
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("m.vtu")));
+  const RunResult made =
+      RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("m.vtu")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   // The first tet's nodes turned cyclically (a b c -> b c a keeps its orientation): accepted.
-  WriteFile(Path("turned.mesh"), BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) {
+  WriteFile(Path("turned.mesh"),
+            BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) {
               std::istringstream in(t0);
               std::string a, b, c, d;
               in >> a >> b >> c >> d;
               return b + " " + c + " " + a + " " + d + " 0\n" + t1;
             }));
-  const RunResult turned = RunProgram(kEval, BoxScene("turned.mesh") + " --material=" + Quote(Path("m.vtu")));
+  const RunResult turned =
+      RunProgram(kEval, BoxScene("turned.mesh") + " --material=" + Quote(Path("m.vtu")));
   EXPECT_EQ(turned.exit_code, 0) << turned.output;
   // The first two tets listed the other way round: rejected, naming the element.
-  WriteFile(Path("swapped.mesh"),
-            BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) { return t1 + t0; }));
+  WriteFile(
+      Path("swapped.mesh"),
+      BoxMeditWithFirstTets([](const std::string& t0, const std::string& t1) { return t1 + t0; }));
   ExpectFailure(kEval, BoxScene("swapped.mesh") + " --material=" + Quote(Path("m.vtu")),
                 {"--material", "m.vtu", "element 0"});
 }

@@ -1,10 +1,11 @@
 #include "symmat/symmetry/fundamental_domain.h"
 
-#include <gtest/gtest.h>
+#include <memory>
+#include <optional>
+#include <random>
 
 #include <Eigen/Geometry>
-#include <memory>
-#include <random>
+#include <gtest/gtest.h>
 
 #include "symmat/symmetry/builtin_groups.h"
 #include "tests/symmetry/symmetric_meshes.h"
@@ -103,6 +104,20 @@ TEST(FundamentalDomain, LiesWhereMethodSaysForTheBuiltInGroups) {
     EXPECT_TRUE(sixth.Contains(at(z, Eigen::Vector3d::UnitY(), theta)));
   for (double theta : {-2.0, 62.0})
     EXPECT_FALSE(sixth.Contains(at(z, Eigen::Vector3d::UnitY(), theta)));
+}
+
+// A user group can say where its domain lies; without DomainDirection it gets a generic one.
+TEST(FundamentalDomain, FollowsTheDirectionAUserGroupGives) {
+  struct TowardsMinusXMinusY : testing::TwoPerpendicularMirrors {
+    std::optional<Eigen::Vector3d> DomainDirection() const override {
+      return Eigen::Vector3d(-1, -1, 0);
+    }
+  };
+  const TowardsMinusXMinusY group;
+  const FundamentalDomain quarter(group, Eigen::Vector3d::Zero(), 4.0);
+  EXPECT_TRUE(quarter.Contains(Eigen::Vector3d(-0.5, -0.2, 0.3)));
+  EXPECT_FALSE(quarter.Contains(Eigen::Vector3d(0.5, -0.2, 0.3)));
+  EXPECT_FALSE(quarter.Contains(Eigen::Vector3d(-0.5, 0.2, 0.3)));
 }
 
 TEST(FundamentalDomain, GivesPointsOnAMirrorPlaneMultiplicityTwo) {

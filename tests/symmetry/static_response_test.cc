@@ -1,13 +1,13 @@
 // The static response of symmetric loads: symmetric (to rounding) on meshes symmetric by
 // construction, clearly asymmetric on an asymmetric gmsh mesh. This is the measurement the whole
 // method is about (METHOD.md section 8).
-#include <gtest/gtest.h>
-
-#include <Eigen/Geometry>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/scene/evaluate_loads.h"
