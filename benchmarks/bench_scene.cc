@@ -49,7 +49,8 @@ void ComputeTrainingSet(const BenchScene& scene, Eigen::MatrixXd* F, Eigen::Vect
   if (training_seconds) *training_seconds = result.training_seconds;
 }
 
-std::vector<std::string> ScenePaths(const char* variable, const std::vector<std::string>& fallback) {
+std::vector<std::string> ScenePaths(const char* variable,
+                                    const std::vector<std::string>& fallback) {
   const char* value = std::getenv(variable);
   if (value == nullptr || *value == '\0') return fallback;
   std::vector<std::string> paths;

@@ -49,10 +49,11 @@ Problem& GetProblem(const std::string& path, bool with_energy) {
     problem->scene = bench::LoadBenchScene(path);
   }
   if (with_energy && !problem->energy) {
-    bench::ComputeTrainingSet(*problem->scene, &problem->F, &problem->weights, &problem->kernel_dofs, nullptr);
-    problem->energy = std::make_unique<AsymmetryEnergy>(problem->scene->mesh, &problem->scene->setup->assembler(),
-                                                        problem->scene->S_free, problem->scene->row_weights,
-                                                        problem->F, problem->weights);
+    bench::ComputeTrainingSet(*problem->scene, &problem->F, &problem->weights,
+                              &problem->kernel_dofs, nullptr);
+    problem->energy = std::make_unique<AsymmetryEnergy>(
+        problem->scene->mesh, &problem->scene->setup->assembler(), problem->scene->S_free,
+        problem->scene->row_weights, problem->F, problem->weights);
     std::string error;
     CHECK(problem->energy->Initialize(&error)) << error;
     std::mt19937 rng(1);
@@ -122,7 +123,8 @@ void BM_GatherMatrixForm(benchmark::State& state, const std::string& path) {
   std::vector<std::array<int, 12>> element_dofs(mesh.num_tets());
   for (int e = 0; e < mesh.num_tets(); ++e)
     for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 3; ++c) element_dofs[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
+      for (int c = 0; c < 3; ++c)
+        element_dofs[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
   const Eigen::MatrixXd U = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
   const Eigen::MatrixXd L = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
   Eigen::VectorXd gradient(mesh.num_tets());
@@ -163,7 +165,8 @@ void BM_Locate(benchmark::State& state, const std::string& path) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::vector<Eigen::Vector3d> points(kPoints);
   for (Eigen::Vector3d& p : points) {
-    for (int c = 0; c < 3; ++c) p[c] = lo[c] - margin[c] + uniform(rng) * (hi[c] - lo[c] + 2 * margin[c]);
+    for (int c = 0; c < 3; ++c)
+      p[c] = lo[c] - margin[c] + uniform(rng) * (hi[c] - lo[c] + 2 * margin[c]);
   }
   const PointLocator& locator = problem.scene->setup->locator();
   int inside = 0;
@@ -185,8 +188,8 @@ void BM_TrainingForces(benchmark::State& state, const std::string& path) {
   TrainingForces forces;
   std::string error;
   for (auto _ : state) {
-    CHECK(ComputeTrainingForces(setup.assembler(), problem.scene->S_free, problem.scene->row_weights, dof_volumes,
-                                options, &forces, &error))
+    CHECK(ComputeTrainingForces(setup.assembler(), problem.scene->S_free,
+                                problem.scene->row_weights, dof_volumes, options, &forces, &error))
         << error;
     benchmark::DoNotOptimize(forces.F.data());
   }
@@ -200,10 +203,11 @@ void BM_TrainingForces(benchmark::State& state, const std::string& path) {
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
   using namespace symmat;
-  return bench::RunSceneBenchmarks(argc, argv, {{"BM_EnergyValue", BM_EnergyValue},
-                                                    {"BM_EnergyValueAndGradient", BM_EnergyValueAndGradient},
-                                                    {"BM_Gather", BM_Gather},
-                                                    {"BM_GatherMatrixForm", BM_GatherMatrixForm},
-                                                    {"BM_Locate", BM_Locate},
-                                                    {"BM_TrainingForces", BM_TrainingForces}});
+  return bench::RunSceneBenchmarks(argc, argv,
+                                   {{"BM_EnergyValue", BM_EnergyValue},
+                                    {"BM_EnergyValueAndGradient", BM_EnergyValueAndGradient},
+                                    {"BM_Gather", BM_Gather},
+                                    {"BM_GatherMatrixForm", BM_GatherMatrixForm},
+                                    {"BM_Locate", BM_Locate},
+                                    {"BM_TrainingForces", BM_TrainingForces}});
 }

@@ -89,8 +89,12 @@ void BlockSolve(benchmark::State& state, const std::string& path, int columns) {
 }
 
 void BM_Solve1(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 1); }
-void BM_BlockSolve40(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 40); }
-void BM_BlockSolve70(benchmark::State& state, const std::string& path) { BlockSolve(state, path, 70); }
+void BM_BlockSolve40(benchmark::State& state, const std::string& path) {
+  BlockSolve(state, path, 40);
+}
+void BM_BlockSolve70(benchmark::State& state, const std::string& path) {
+  BlockSolve(state, path, 70);
+}
 
 }  // namespace
 }  // namespace symmat
@@ -98,8 +102,10 @@ void BM_BlockSolve70(benchmark::State& state, const std::string& path) { BlockSo
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
   using namespace symmat;
-  return bench::RunSceneBenchmarks(argc, argv, {
-      {"BM_Assemble", BM_Assemble},         {"BM_NumericFactorization", BM_NumericFactorization},
-      {"BM_Solve1", BM_Solve1},             {"BM_BlockSolve40", BM_BlockSolve40},
-      {"BM_BlockSolve70", BM_BlockSolve70}});
+  return bench::RunSceneBenchmarks(argc, argv,
+                                   {{"BM_Assemble", BM_Assemble},
+                                    {"BM_NumericFactorization", BM_NumericFactorization},
+                                    {"BM_Solve1", BM_Solve1},
+                                    {"BM_BlockSolve40", BM_BlockSolve40},
+                                    {"BM_BlockSolve70", BM_BlockSolve70}});
 }

@@ -44,7 +44,9 @@ namespace {
 using namespace symmat;
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double Seconds(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -57,7 +59,9 @@ void Print(const char* key, double value) { std::printf("%s=%.6g\n", key, value)
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("Usage: bm_iteration_ratio --scene=FILE.json [--repetitions=5] [--lbfgs_iterations=10] [--solve_only]");
+  gflags::SetUsageMessage(
+      "Usage: bm_iteration_ratio --scene=FILE.json [--repetitions=5] [--lbfgs_iterations=10] "
+      "[--solve_only]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   SetBlasThreads(1);  // as the symmat binaries do (--blas_threads)
@@ -86,7 +90,8 @@ int main(int argc, char** argv) {
     start = Clock::now();
     CHECK(cholesky.Analyze(K, &error)) << error;
     Print("analyze_seconds", Seconds(start));
-    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(K.rows(), 1), B40 = Eigen::MatrixXd::Random(K.rows(), 40);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(K.rows(), 1),
+                          B40 = Eigen::MatrixXd::Random(K.rows(), 40);
     Eigen::MatrixXd x;
     std::vector<double> solve40;
     for (int r = 0; r < FLAGS_repetitions; ++r) {
@@ -118,7 +123,8 @@ int main(int argc, char** argv) {
   Print("forces", static_cast<double>(F.cols()));
   Print("training_seconds", training_seconds);
 
-  AsymmetryEnergy energy(scene->mesh, &setup.assembler(), scene->S_free, scene->row_weights, F, weights);
+  AsymmetryEnergy energy(scene->mesh, &setup.assembler(), scene->S_free, scene->row_weights, F,
+                         weights);
   CHECK(energy.Initialize(&error)) << error;
   Print("nnz_L", static_cast<double>(energy.factor_nnz()));
 
@@ -155,7 +161,8 @@ int main(int argc, char** argv) {
   lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = defaults.tolerance;
   Eigen::VectorXd x = Eigen::VectorXd::Ones(num_tets), diagonal;
   start = Clock::now();
-  CHECK(energy.GaussNewtonDiagonal(x, defaults.preconditioner_probes, 1, &diagonal, &error)) << error;
+  CHECK(energy.GaussNewtonDiagonal(x, defaults.preconditioner_probes, 1, &diagonal, &error))
+      << error;
   const double preconditioner_seconds = Seconds(start);
   lbfgs.preconditioner = diagonal + defaults.weight_reg * regularizer.HessianDiagonal() +
                          Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
@@ -179,6 +186,7 @@ int main(int argc, char** argv) {
   Print("peak_rss_mb", bench::PeakRssMb());
   Print("ratio_evaluate_to_floor", Median(evaluate) / Median(floor));
   Print("ratio_iteration_to_floor", lbfgs_seconds / iterations / Median(floor));
-  std::printf("target: iteration <= 3 x floor: %s\n", lbfgs_seconds / iterations <= 3 * Median(floor) ? "met" : "not met");
+  std::printf("target: iteration <= 3 x floor: %s\n",
+              lbfgs_seconds / iterations <= 3 * Median(floor) ? "met" : "not met");
   return 0;
 }

@@ -22,10 +22,12 @@ inline int RunSceneBenchmarks(int argc, char** argv,
   SetBlasThreads(1);  // as the symmat binaries do (--blas_threads)
   const std::string scenes = std::string(SYMMAT_SOURCE_DIR) + "/scenes/";
   const std::vector<std::string> paths = ScenePaths(
-      "SYMMAT_BENCH_SCENES", {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
+      "SYMMAT_BENCH_SCENES",
+      {scenes + "cuboid_1k.json", scenes + "cuboid_5k.json", scenes + "cuboid_12k.json"});
   for (const auto& kernel : kernels) {
     for (const std::string& path : paths) {
-      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(), kernel.second, path)
+      benchmark::RegisterBenchmark((std::string(kernel.first) + "/" + SceneName(path)).c_str(),
+                                   kernel.second, path)
           ->Unit(benchmark::kMillisecond);
     }
   }

@@ -40,7 +40,9 @@ class TwoMirrors : public symmat::SymmetryGroup {
   std::string Name() const override { return "two mirrors x = 0 and y = 0"; }
   // Optional: where the fundamental domain lies (here the quarter x >= 0, y >= 0). Without it
   // symmat picks a generic direction, which gives some quarter.
-  std::optional<Eigen::Vector3d> DomainDirection() const override { return Eigen::Vector3d(1, 1, 0); }
+  std::optional<Eigen::Vector3d> DomainDirection() const override {
+    return Eigen::Vector3d(1, 1, 0);
+  }
 };
 
 int Fail(const std::string& message) {
@@ -68,7 +70,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> names = SymmetricLoadNames(mesh, group);
   names.push_back("random:1");
   Eigen::MatrixXd loads;
-  if (!DiscretizeNamedLoads(names, mesh, group, setup->nodal_volumes(), &loads, &error)) return Fail(error);
+  if (!DiscretizeNamedLoads(names, mesh, group, setup->nodal_volumes(), &loads, &error))
+    return Fail(error);
 
   StiffnessOptimizationOptions options;
   options.max_iterations = FLAGS_max_iterations;
@@ -81,7 +84,8 @@ int main(int argc, char** argv) {
       !EvaluateLoads(*setup, result.s, loads, &after, &error)) {
     return Fail(error);
   }
-  std::printf("%s: %d boundary samples in the quarter domain, %zu blocks of S\n", group.Name().c_str(),
+  std::printf("%s: %d boundary samples in the quarter domain, %zu blocks of S\n",
+              group.Name().c_str(),
               static_cast<int>(setup->boundary_operator().sample_nodes.size()),
               static_cast<size_t>(setup->boundary_operator().num_blocks()));
   for (size_t j = 0; j < names.size(); ++j) {

@@ -32,9 +32,10 @@ int Fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("Measures the asymmetry of static displacements under symmetric loads.\n"
-                          "Usage: symmat_eval [--scene=FILE.json] [--mesh=... --symmetry=... --fix=...] "
-                          "[--load=all] [--material=M.vtu] [--output=OUT.vtu] [--report=OUT.json]");
+  gflags::SetUsageMessage(
+      "Measures the asymmetry of static displacements under symmetric loads.\n"
+      "Usage: symmat_eval [--scene=FILE.json] [--mesh=... --symmetry=... --fix=...] "
+      "[--load=all] [--material=M.vtu] [--output=OUT.vtu] [--report=OUT.json]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "'");
@@ -49,7 +50,8 @@ int main(int argc, char** argv) {
     return Fail(error);
   }
   std::vector<LoadEvaluation> evaluations;
-  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, loads, &evaluations, &error)) return Fail(error);
+  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, loads, &evaluations, &error))
+    return Fail(error);
 
   std::printf("symmat_eval: %s: %d nodes, %d tets, %s, %d fixed nodes\n", scene.config.name.c_str(),
               scene.mesh.num_nodes(), scene.mesh.num_tets(), scene.group->Name().c_str(),

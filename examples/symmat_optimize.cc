@@ -19,72 +19,90 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include "examples/cli/mass_step.h"
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
-#include "examples/cli/mass_step.h"
 #include "symmat/solver/optimize_stiffness.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
 DEFINE_double(weight_reg, 0.1, "Weight w_r of the regularizer R(s) = sum vol_e (s_e - 1)^2 / V.");
 DEFINE_double(s_min, 0.01, "Lower bound of the stiffness scale.");
-DEFINE_double(s_max, 1.0, "Upper bound of the stiffness scale (>= 1: the start s = 1 must be feasible).");
+DEFINE_double(s_max, 1.0,
+              "Upper bound of the stiffness scale (>= 1: the start s = 1 must be feasible).");
 DEFINE_string(solver, "lbfgsb",
               "Options are: lbfgsb (bounded L-BFGS-B with a diagonal preconditioner, any size), "
               "trust_region (Ceres Levenberg-Marquardt with bounds, small scenes).");
 DEFINE_int32(max_iterations, 500, "Iteration limit.");
-DEFINE_double(time_limit, 0, "Wall-clock budget of the optimization in seconds (0: none); the best s so far "
+DEFINE_double(time_limit, 0,
+              "Wall-clock budget of the optimization in seconds (0: none); the best s so far "
               "is the result.");
-DEFINE_double(tolerance, 1e-7, "Tolerance on the objective change, the step and the projected gradient.");
+DEFINE_double(tolerance, 1e-7,
+              "Tolerance on the objective change, the step and the projected gradient.");
 DEFINE_string(samples, "volume",
               "Training samples. Options are: volume (every node of the fundamental domain), "
               "boundary (its boundary nodes, as in the paper), mesh (every node of the mesh).");
 DEFINE_string(force_model, "density",
               "Training forces. Options are: density (mode read as a force density, f = W_v z), "
               "nodal (mode used as nodal forces, as in the paper).");
-DEFINE_int32(num_probe_loads, 30, "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
+DEFINE_int32(num_probe_loads, 30,
+             "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
 DEFINE_string(guard_loads, "",
-              "Loads that must not get more asymmetric than at s = 1, comma-separated load names (e.g. outward, "
+              "Loads that must not get more asymmetric than at s = 1, comma-separated load names "
+              "(e.g. outward, "
               "band:6, tip:3); a hinge penalty keeps them (lbfgsb). Empty: none.");
 DEFINE_double(guard_weight, 1.0, "Weight of the hinge penalty on the guard loads.");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_double(force_compression, 1e-6,
-              "Keep the directions of the training forces that carry a share 1 - this of the asymmetry energy at "
+              "Keep the directions of the training forces that carry a share 1 - this of the "
+              "asymmetry energy at "
               "s = 1 (0: keep all forces as they are).");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
               "train_on_loads), true, false.");
-DEFINE_int32(num_held_out, 20, "Random smooth symmetric loads (seeds 1001...) for the held-out report.");
+DEFINE_int32(num_held_out, 20,
+             "Random smooth symmetric loads (seeds 1001...) for the held-out report.");
 DEFINE_bool(progress, true, "Print one line per iteration.");
 
 // Mass step for dynamics (issue 5, METHOD.md section 7), opt-in.
-DEFINE_bool(optimize_mass, false,
-            "After the stiffness, optimize per-node mass scales r for symmetric rest-state accelerations "
-            "(M(r) + h^2 K(s)) a = f; adds point data mass_scale and mass_time_step to --output.");
-DEFINE_double(mass_time_step, 0.01, "Time step h the mass scale is trained for (it holds at this h only).");
+DEFINE_bool(
+    optimize_mass, false,
+    "After the stiffness, optimize per-node mass scales r for symmetric rest-state accelerations "
+    "(M(r) + h^2 K(s)) a = f; adds point data mass_scale and mass_time_step to --output.");
+DEFINE_double(mass_time_step, 0.01,
+              "Time step h the mass scale is trained for (it holds at this h only).");
 DEFINE_double(r_min, 0.2, "Lower bound of the mass scale.");
 DEFINE_double(r_max, 5.0, "Upper bound of the mass scale.");
-DEFINE_double(mass_weight_fidelity, 30.0, "Weight of the fidelity to the unscaled training accelerations.");
+DEFINE_double(mass_weight_fidelity, 30.0,
+              "Weight of the fidelity to the unscaled training accelerations.");
 DEFINE_double(mass_weight_reg, 0.1, "Weight of the mass regularizer sum m_n (r_n - 1)^2 / m_free.");
-DEFINE_double(mass_weight_hinge, 100.0, "Weight of the penalty on training loads whose asymmetry grows.");
+DEFINE_double(mass_weight_hinge, 100.0,
+              "Weight of the penalty on training loads whose asymmetry grows.");
 DEFINE_bool(mass_band_loads, true, "Also train the mass step on the band loads (band:0...band:8).");
 DEFINE_string(mass_samples, "boundary",
-              "Where the mass step samples the acceleration asymmetry. Options are: boundary (the boundary nodes of "
+              "Where the mass step samples the acceleration asymmetry. Options are: boundary (the "
+              "boundary nodes of "
               "the fundamental domain, as the reports), volume (all its nodes).");
-DEFINE_int32(mass_safeguard_steps, 10, "Safeguard of the mass step: the steps t = k / this that it tries.");
-DEFINE_int32(mass_random_loads, 40, "Training loads random:1... (must stay below the held-out 1001).");
+DEFINE_int32(mass_safeguard_steps, 10,
+             "Safeguard of the mass step: the steps t = k / this that it tries.");
+DEFINE_int32(mass_random_loads, 40,
+             "Training loads random:1... (must stay below the held-out 1001).");
 DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
 DEFINE_int32(mass_validation_loads, 10,
-             "Safeguard of the mass step: validation loads random:501... and bump:501..., this many of each; "
+             "Safeguard of the mass step: validation loads random:501... and bump:501..., this "
+             "many of each; "
              "r steps back towards 1 until none of them gets worse (0: no safeguard).");
 DEFINE_double(mass_validation_min_ratio, 1.0,
-              "Safeguard of the mass step: the least accepted ratio l2_rel(r = 1) / l2_rel(r) of a validation load.");
+              "Safeguard of the mass step: the least accepted ratio l2_rel(r = 1) / l2_rel(r) of a "
+              "validation load.");
 DEFINE_double(mass_max_acceleration_change, 0.025,
-              "Safeguard of the mass step: the largest accepted relative change of a validation load's largest |a|.");
+              "Safeguard of the mass step: the largest accepted relative change of a validation "
+              "load's largest |a|.");
 DEFINE_double(mass_max_frequency_change, 0.015,
-              "Safeguard of the mass step: the largest accepted relative change of the five lowest eigenfrequencies.");
+              "Safeguard of the mass step: the largest accepted relative change of the five lowest "
+              "eigenfrequencies.");
 DEFINE_int32(mass_max_iterations, 200, "Iteration limit of the mass step.");
 
 namespace {
@@ -124,8 +142,9 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
     return *error = "--force_compression must be in [0, 1)", false;
   }
   if (!(FLAGS_s_min > 0) || !(FLAGS_s_min <= FLAGS_s_max)) {
-    return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " + std::to_string(FLAGS_s_min) +
-                    " and " + std::to_string(FLAGS_s_max) + ")", false;
+    return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " +
+                    std::to_string(FLAGS_s_min) + " and " + std::to_string(FLAGS_s_max) + ")",
+           false;
   }
   if (FLAGS_solver == "lbfgsb") {
     options->solver = StiffnessSolver::kLbfgsb;
@@ -141,33 +160,39 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   } else if (FLAGS_samples == "mesh") {
     options->samples = TrainingSamples::kWholeMesh;
   } else {
-    return *error = "--samples: expected volume, boundary or mesh, got '" + FLAGS_samples + "'", false;
+    return *error = "--samples: expected volume, boundary or mesh, got '" + FLAGS_samples + "'",
+           false;
   }
   if (FLAGS_force_model == "density") {
     options->training.model = ForceModel::kDensity;
   } else if (FLAGS_force_model == "nodal") {
     options->training.model = ForceModel::kNodal;
   } else {
-    return *error = "--force_model: expected density or nodal, got '" + FLAGS_force_model + "'", false;
+    return *error = "--force_model: expected density or nodal, got '" + FLAGS_force_model + "'",
+           false;
   }
-  if (FLAGS_train_on_loads != "scene" && FLAGS_train_on_loads != "true" && FLAGS_train_on_loads != "false") {
+  if (FLAGS_train_on_loads != "scene" && FLAGS_train_on_loads != "true" &&
+      FLAGS_train_on_loads != "false") {
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
   // Mass-step flags, checked before the static step runs.
   if (FLAGS_mass_samples != "boundary" && FLAGS_mass_samples != "volume") {
-    return *error = "--mass_samples: expected boundary or volume, got '" + FLAGS_mass_samples + "'", false;
+    return *error = "--mass_samples: expected boundary or volume, got '" + FLAGS_mass_samples + "'",
+           false;
   }
-  if (FLAGS_mass_safeguard_steps < 1) return *error = "--mass_safeguard_steps must be at least 1", false;
+  if (FLAGS_mass_safeguard_steps < 1)
+    return *error = "--mass_safeguard_steps must be at least 1", false;
   return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("Optimizes per-element stiffness scales for symmetric static behaviour.\n"
-                          "Usage: symmat_optimize [--scene=FILE.json] [flags of symmat_eval] "
-                          "[--num_forces=40] [--solver=lbfgsb] [--output=OUT.vtu] [--report=OUT.json]");
+  gflags::SetUsageMessage(
+      "Optimizes per-element stiffness scales for symmetric static behaviour.\n"
+      "Usage: symmat_optimize [--scene=FILE.json] [flags of symmat_eval] "
+      "[--num_forces=40] [--solver=lbfgsb] [--output=OUT.vtu] [--report=OUT.json]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "'");
@@ -180,7 +205,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   if (!cli::ResolveLoadNames(scene, FLAGS_load, &names, &error)) return Fail(error);
   const size_t num_named = names.size();
-  for (int k = 0; k < FLAGS_num_held_out; ++k) names.push_back("random:" + std::to_string(1001 + k));
+  for (int k = 0; k < FLAGS_num_held_out; ++k)
+    names.push_back("random:" + std::to_string(1001 + k));
   Eigen::MatrixXd loads;
   if (!cli::BuildLoads(scene, names, &loads, &error)) return Fail(error);
   const bool train_on_loads = FLAGS_train_on_loads == "scene" ? scene.config.train_on_loads
@@ -192,21 +218,28 @@ int main(int argc, char** argv) {
               scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(),
               scene.group->Name().c_str(), setup.num_fixed_nodes(), setup.dofs().num_free());
   std::vector<LoadEvaluation> before, after;
-  if (!EvaluateLoads(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &before, &error)) return Fail(error);
+  if (!EvaluateLoads(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &before, &error))
+    return Fail(error);
 
   StiffnessOptimizationResult result;
   if (!OptimizeStiffness(setup, options, &result, &error)) return Fail(error);
-  std::printf("training: %d forces, compressed to %d (share of F(1) kept %.7f), in %.2f s (kernel residual %.1e); "
-              "optimization: %d iterations in %.2f s\n", result.compression.num_before, result.compression.num_after,
-              result.compression.kept_share, result.training_seconds,
-              result.training.max_kernel_residual, result.summary.iterations, result.optimization_seconds);
+  std::printf(
+      "training: %d forces, compressed to %d (share of F(1) kept %.7f), in %.2f s (kernel residual "
+      "%.1e); "
+      "optimization: %d iterations in %.2f s\n",
+      result.compression.num_before, result.compression.num_after, result.compression.kept_share,
+      result.training_seconds, result.training.max_kernel_residual, result.summary.iterations,
+      result.optimization_seconds);
   std::printf("solver: %s\n", result.summary.message.c_str());
-  if (!result.summary.success) std::fprintf(stderr, "warning: the solver stopped early; the best material found is kept\n");
+  if (!result.summary.success)
+    std::fprintf(stderr, "warning: the solver stopped early; the best material found is kept\n");
   std::printf("objective %.4e -> %.4e (asymmetry F/F(1) = %.4e, R = %.4e); s in [%.4f, %.4f]\n",
-              result.summary.initial_objective, result.summary.final_objective, result.final_asymmetry,
-              result.final_regularizer, result.s.minCoeff(), result.s.maxCoeff());
+              result.summary.initial_objective, result.summary.final_objective,
+              result.final_asymmetry, result.final_regularizer, result.s.minCoeff(),
+              result.s.maxCoeff());
   for (size_t j = 0; j < options.guard_loads.size(); ++j) {
-    std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", options.guard_loads[j].c_str(), result.guard_ratios[j]);
+    std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", options.guard_loads[j].c_str(),
+                result.guard_ratios[j]);
   }
   if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
 
@@ -216,18 +249,24 @@ int main(int argc, char** argv) {
   report["iterations"] = result.summary.iterations;
   report["evaluations"] = result.summary.evaluations;
   report["objective_history"] = result.summary.objective_history;
-  report["solver"] = {{"name", FLAGS_solver}, {"message", result.summary.message},
-                      {"success", result.summary.success}, {"factor_nnz", result.factor_nnz}};
+  report["solver"] = {{"name", FLAGS_solver},
+                      {"message", result.summary.message},
+                      {"success", result.summary.success},
+                      {"factor_nnz", result.factor_nnz}};
   report["guard_loads"] = options.guard_loads;
-  report["training"] = {{"num_forces", result.compression.num_before},
-                        {"compressed_forces", result.compression.num_after},
-                        {"compression_kept_share", result.compression.kept_share}, {"samples", FLAGS_samples},
-                        {"force_model", FLAGS_force_model}, {"train_on_loads", train_on_loads},
-                        {"kernel_residual", result.training.max_kernel_residual},
-                        {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),
-                                                            result.training.eigenvalues.data() + result.training.eigenvalues.size())}};
-  report["stiffness_scale"] = {{"min", result.s.minCoeff()}, {"max", result.s.maxCoeff()},
-                               {"mean", result.s.mean()}};
+  report["training"] = {
+      {"num_forces", result.compression.num_before},
+      {"compressed_forces", result.compression.num_after},
+      {"compression_kept_share", result.compression.kept_share},
+      {"samples", FLAGS_samples},
+      {"force_model", FLAGS_force_model},
+      {"train_on_loads", train_on_loads},
+      {"kernel_residual", result.training.max_kernel_residual},
+      {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),
+                                          result.training.eigenvalues.data() +
+                                              result.training.eigenvalues.size())}};
+  report["stiffness_scale"] = {
+      {"min", result.s.minCoeff()}, {"max", result.s.maxCoeff()}, {"mean", result.s.mean()}};
   // ratio: l2_rel before / after on Omega_1's boundary samples; ratio_all: the same on every
   // boundary node of the mesh (any choice of Omega_1).
   std::vector<double> ratios, held_out_ratios, ratios_all;
@@ -243,8 +282,8 @@ int main(int argc, char** argv) {
     std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(),
                 before[j].boundary.l2_rel, after[j].boundary.l2_rel, ratio,
                 before[j].boundary.mean_rel, after[j].boundary.mean_rel, ratio_all);
-    const bool guarded = std::find(options.guard_loads.begin(), options.guard_loads.end(), names[j]) !=
-                         options.guard_loads.end();
+    const bool guarded = std::find(options.guard_loads.begin(), options.guard_loads.end(),
+                                   names[j]) != options.guard_loads.end();
     report["loads"][names[j]] = {{"held_out", (j >= num_named || !train_on_loads) && !guarded},
                                  {"before", cli::EvaluationToJson(before[j])},
                                  {"after", cli::EvaluationToJson(after[j])},
@@ -265,9 +304,10 @@ int main(int argc, char** argv) {
                        {"worst_l2_rel_reduction", worst},
                        {"median_l2_rel_all_reduction", median(ratios_all)},
                        {"worst_l2_rel_all_reduction", worst_all}};
-  std::printf("median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
-              "on every boundary node: median %.2fx, worst %.2fx\n",
-              median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all);
+  std::printf(
+      "median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
+      "on every boundary node: median %.2fx, worst %.2fx\n",
+      median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all);
 
   if (!FLAGS_output.empty()) {
     if (!cli::WriteResultVtu(FLAGS_output, scene, result.s, nullptr, names, after, &error)) {
@@ -287,7 +327,8 @@ int main(int argc, char** argv) {
     mass_options.weight_hinge = FLAGS_mass_weight_hinge;
     mass_options.band_loads = FLAGS_mass_band_loads;
     mass_options.num_safeguard_steps = FLAGS_mass_safeguard_steps;
-    mass_options.samples = FLAGS_mass_samples == "volume" ? SampleSet::kAllNodes : SampleSet::kBoundaryNodes;
+    mass_options.samples =
+        FLAGS_mass_samples == "volume" ? SampleSet::kAllNodes : SampleSet::kBoundaryNodes;
     mass_options.num_random_loads = FLAGS_mass_random_loads;
     mass_options.num_bump_loads = FLAGS_mass_bump_loads;
     mass_options.max_iterations = FLAGS_mass_max_iterations;
@@ -296,7 +337,8 @@ int main(int argc, char** argv) {
     mass_options.max_acceleration_change = FLAGS_mass_max_acceleration_change;
     mass_options.max_frequency_change = FLAGS_mass_max_frequency_change;
     mass_options.progress = FLAGS_progress;
-    if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output, &report, &error)) {
+    if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output,
+                          &report, &error)) {
       return Fail("--optimize_mass: " + error);
     }
   }

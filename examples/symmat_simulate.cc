@@ -14,7 +14,8 @@
 // and stiffness plus mass; scripts/plot_simulation.sh PREFIX plots them.
 //
 //   symmat_optimize --scene=scenes/fan_2k.json --optimize_mass --output=fan.vtu
-//   symmat_simulate --scene=scenes/fan_2k.json --material=fan.vtu --variants=compare --output_prefix=fan
+//   symmat_simulate --scene=scenes/fan_2k.json --material=fan.vtu --variants=compare \
+//       --output_prefix=fan
 //   scripts/plot_simulation.sh fan
 #include <cmath>
 #include <cstdio>
@@ -82,8 +83,8 @@ struct RunSummary {
 
 // One simulation of one material: CSVs, frames, and the time-averaged asymmetry.
 bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scenario& scenario,
-              const ImplicitEulerOptions& options, const Eigen::VectorXd& load, const Markers& markers,
-              RunSummary* summary, std::string* error) {
+              const ImplicitEulerOptions& options, const Eigen::VectorXd& load,
+              const Markers& markers, RunSummary* summary, std::string* error) {
   const StaticSetup& setup = *scene.setup;
   ImplicitEuler euler(setup, variant.s, variant.r, options);
   if (!euler.Initialize(error)) return false;
@@ -97,7 +98,8 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
   std::vector<std::pair<double, std::string>> frames;
   double l2_sum = 0, asymmetry_sum = 0, magnitude_sum = 0;
   for (int step = 0; step < steps; ++step) {
-    if (!euler.Step(ScenarioLoadFactor(scenario, step, options.time_step) * load, error)) return false;
+    if (!euler.Step(ScenarioLoadFactor(scenario, step, options.time_step) * load, error))
+      return false;
     const Eigen::VectorXd u = euler.displacement();
     displacements.push_back(u);
     const AsymmetryMetrics m = MeasureAsymmetry(setup.boundary_operator(), u);
@@ -105,8 +107,8 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
     asymmetry_sum += m.asymmetry;
     magnitude_sum += m.magnitude;
     char line[256];
-    std::snprintf(line, sizeof(line), "%.6g,%.8g,%.8g,%.8g,%.8g\n", euler.time(), m.l2_rel, m.mean_rel,
-                  m.max_displacement, euler.Energy());
+    std::snprintf(line, sizeof(line), "%.6g,%.8g,%.8g,%.8g,%.8g\n", euler.time(), m.l2_rel,
+                  m.mean_rel, m.max_displacement, euler.Energy());
     csv += line;
     marker_csv += std::to_string(euler.time());
     for (size_t k = 0; k < markers.nodes.size(); ++k) {
@@ -119,10 +121,12 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
       std::snprintf(name, sizeof(name), "_%05d.vtu", step);
       const std::string file = prefix + name;
       const std::vector<VtuField> point_data = {
-          {"displacement", Eigen::Map<const Eigen::MatrixXd>(u.data(), 3, u.size() / 3).transpose()},
+          {"displacement",
+           Eigen::Map<const Eigen::MatrixXd>(u.data(), 3, u.size() / 3).transpose()},
           {"deviation", NodalDeviation(setup.node_operator(), u)},
           {"mass_scale", variant.r}};
-      if (!WriteVtu(file, scene.mesh, point_data, {{"stiffness_scale", variant.s}}, VtuEncoding::kBase64, error)) {
+      if (!WriteVtu(file, scene.mesh, point_data, {{"stiffness_scale", variant.s}},
+                    VtuEncoding::kBase64, error)) {
         return false;
       }
       frames.emplace_back(euler.time(), BaseName(file));
@@ -130,31 +134,36 @@ bool Simulate(const cli::LoadedScene& scene, const Variant& variant, const Scena
   }
   summary->mean_l2_rel = steps > 0 ? l2_sum / steps : 0;
   summary->run_l2_rel = magnitude_sum > 0 ? std::sqrt(asymmetry_sum / magnitude_sum) : 0;
-  summary->phase = MarkerPhaseSpread(PulledBackTrajectories(markers, displacements), options.time_step);
+  summary->phase =
+      MarkerPhaseSpread(PulledBackTrajectories(markers, displacements), options.time_step);
   if (!WriteFileAtomically(prefix + ".csv", csv, error) ||
       !WriteFileAtomically(prefix + "_markers.csv", marker_csv, error)) {
     return false;
   }
   if (!frames.empty() && !WritePvd(prefix + ".pvd", frames, error)) return false;
-  std::printf("%-15s time-averaged l2_rel %.4e   run l2_rel %.4e   marker phase spread %.4f rad at %.3f Hz, "
-              "amplitude spread %.4f   (%s.csv)\n", variant.name.c_str(), summary->mean_l2_rel, summary->run_l2_rel,
-              summary->phase.spread,
-              summary->phase.frequency, summary->phase.amplitude_spread, prefix.c_str());
+  std::printf(
+      "%-15s time-averaged l2_rel %.4e   run l2_rel %.4e   marker phase spread %.4f rad at %.3f "
+      "Hz, "
+      "amplitude spread %.4f   (%s.csv)\n",
+      variant.name.c_str(), summary->mean_l2_rel, summary->run_l2_rel, summary->phase.spread,
+      summary->phase.frequency, summary->phase.amplitude_spread, prefix.c_str());
   return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("Simulates a scene with implicit Euler and measures the asymmetry of its motion.\n"
-                          "Usage: symmat_simulate [--scene=FILE.json] [--material=OPT.vtu] [--scenario=impulse|flap] "
-                          "[--model=corotational|linear] [--variants=material|compare] [--output_prefix=PREFIX]");
+  gflags::SetUsageMessage(
+      "Simulates a scene with implicit Euler and measures the asymmetry of its motion.\n"
+      "Usage: symmat_simulate [--scene=FILE.json] [--material=OPT.vtu] [--scenario=impulse|flap] "
+      "[--model=corotational|linear] [--variants=material|compare] [--output_prefix=PREFIX]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "'");
   std::string error;
   Scenario scenario;
-  if (!ParseScenarioKind(FLAGS_scenario, &scenario.kind, &error)) return Fail("--scenario: " + error);
+  if (!ParseScenarioKind(FLAGS_scenario, &scenario.kind, &error))
+    return Fail("--scenario: " + error);
   scenario.amplitude = FLAGS_amplitude;
   scenario.num_impulse_steps = FLAGS_impulse_steps;
   scenario.period = FLAGS_flap_period;
@@ -169,10 +178,13 @@ int main(int argc, char** argv) {
   } else {
     return Fail("--model: expected corotational or linear, got '" + FLAGS_model + "'");
   }
-  if (!(FLAGS_time_step > 0) || !(FLAGS_duration > 0)) return Fail("--time_step and --duration must be positive");
+  if (!(FLAGS_time_step > 0) || !(FLAGS_duration > 0))
+    return Fail("--time_step and --duration must be positive");
   if (FLAGS_alpha < 0 || FLAGS_beta < 0) return Fail("--alpha and --beta must be non-negative");
-  if (FLAGS_impulse_steps < 0 || !(FLAGS_flap_period > 0)) return Fail("--impulse_steps >= 0, --flap_period > 0");
-  if (FLAGS_variants != "material" && FLAGS_variants != "compare") return Fail("--variants: expected material or compare");
+  if (FLAGS_impulse_steps < 0 || !(FLAGS_flap_period > 0))
+    return Fail("--impulse_steps >= 0, --flap_period > 0");
+  if (FLAGS_variants != "material" && FLAGS_variants != "compare")
+    return Fail("--variants: expected material or compare");
 
   cli::LoadedScene scene;
   if (!cli::LoadScene(&scene, &error)) return Fail(error);
@@ -180,31 +192,41 @@ int main(int argc, char** argv) {
   if (!FLAGS_material.empty() && has_mass) {
     bool found = false;
     double trained = 0;
-    if (!ReadMassTimeStep(FLAGS_material, &found, &trained, &error)) return Fail("--material: " + error);
+    if (!ReadMassTimeStep(FLAGS_material, &found, &trained, &error))
+      return Fail("--material: " + error);
     if (!found) {
-      std::fprintf(stderr, "warning: --material has no mass_time_step: the time step its mass scale was trained "
-                           "for is unknown\n");
+      std::fprintf(
+          stderr,
+          "warning: --material has no mass_time_step: the time step its mass scale was trained "
+          "for is unknown\n");
     } else if (std::abs(trained - FLAGS_time_step) > 1e-12 * trained) {
-      std::fprintf(stderr, "warning: the mass scale was trained for h = %g, this run uses h = %g; its gain holds "
-                           "only at the trained time step (METHOD.md section 7)\n", trained, FLAGS_time_step);
+      std::fprintf(
+          stderr,
+          "warning: the mass scale was trained for h = %g, this run uses h = %g; its gain holds "
+          "only at the trained time step (METHOD.md section 7)\n",
+          trained, FLAGS_time_step);
     }
   }
   SymmetricLoad density;
   if (!MakeSymmetricLoad(FLAGS_scenario_load, scene.mesh, *scene.group, &density, &error)) {
     return Fail("--scenario_load: " + error);
   }
-  const Eigen::VectorXd load = DiscretizeLoad(scene.mesh, density.density, scene.setup->nodal_volumes());
+  const Eigen::VectorXd load =
+      DiscretizeLoad(scene.mesh, density.density, scene.setup->nodal_volumes());
   const Markers markers = ChooseMarkers(scene.mesh, *scene.group, scene.setup->node_is_fixed());
-  std::printf("symmat_simulate: %s: %d nodes, %d tets, %s elasticity, h = %g, %g s, %s of '%s'; markers at nodes",
-              scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(), FLAGS_model.c_str(),
-              FLAGS_time_step, FLAGS_duration, FLAGS_scenario.c_str(), FLAGS_scenario_load.c_str());
+  std::printf(
+      "symmat_simulate: %s: %d nodes, %d tets, %s elasticity, h = %g, %g s, %s of '%s'; markers at "
+      "nodes",
+      scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(), FLAGS_model.c_str(),
+      FLAGS_time_step, FLAGS_duration, FLAGS_scenario.c_str(), FLAGS_scenario_load.c_str());
   for (size_t k = 0; k < markers.nodes.size(); ++k) std::printf(" %d", markers.nodes[k]);
   std::printf("\n");
 
   const int num_tets = scene.mesh.num_tets(), num_nodes = scene.mesh.num_nodes();
   std::vector<Variant> variants;
   if (FLAGS_variants == "compare") {
-    variants.push_back({"unoptimized", Eigen::VectorXd::Ones(num_tets), Eigen::VectorXd::Ones(num_nodes)});
+    variants.push_back(
+        {"unoptimized", Eigen::VectorXd::Ones(num_tets), Eigen::VectorXd::Ones(num_nodes)});
     variants.push_back({"stiffness", scene.stiffness_scale, Eigen::VectorXd::Ones(num_nodes)});
     variants.push_back({"stiffness_mass", scene.stiffness_scale, scene.mass_scale});
   } else {
@@ -212,12 +234,17 @@ int main(int argc, char** argv) {
   }
   std::vector<RunSummary> summaries(variants.size());
   for (size_t v = 0; v < variants.size(); ++v) {
-    if (!Simulate(scene, variants[v], scenario, options, load, markers, &summaries[v], &error)) return Fail(error);
+    if (!Simulate(scene, variants[v], scenario, options, load, markers, &summaries[v], &error))
+      return Fail(error);
   }
   for (size_t v = 1; v < variants.size(); ++v) {
-    std::printf("%s vs unoptimized: time-averaged l2_rel %.2fx smaller, run l2_rel %.2fx smaller, phase spread "
-                "%.4f -> %.4f rad\n", variants[v].name.c_str(), summaries[0].mean_l2_rel / summaries[v].mean_l2_rel,
-                summaries[0].run_l2_rel / summaries[v].run_l2_rel, summaries[0].phase.spread, summaries[v].phase.spread);
+    std::printf(
+        "%s vs unoptimized: time-averaged l2_rel %.2fx smaller, run l2_rel %.2fx smaller, phase "
+        "spread "
+        "%.4f -> %.4f rad\n",
+        variants[v].name.c_str(), summaries[0].mean_l2_rel / summaries[v].mean_l2_rel,
+        summaries[0].run_l2_rel / summaries[v].run_l2_rel, summaries[0].phase.spread,
+        summaries[v].phase.spread);
   }
   return 0;
 }

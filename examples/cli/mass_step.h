@@ -20,8 +20,9 @@ namespace cli {
 // s: the optimized #T stiffness scales. loads: 3 #V by names.size() report loads, the first
 // num_named of them the scene's named loads (the rest held out). output_vtu: the .vtu written by
 // the static step, or empty. Adds report["mass"]. Prints a table to stdout.
-bool RunMassStep(const LoadedScene& scene, const Eigen::VectorXd& s, const std::vector<std::string>& names,
-                 const Eigen::MatrixXd& loads, size_t num_named, const MassOptimizationOptions& options,
+bool RunMassStep(const LoadedScene& scene, const Eigen::VectorXd& s,
+                 const std::vector<std::string>& names, const Eigen::MatrixXd& loads,
+                 size_t num_named, const MassOptimizationOptions& options,
                  const std::string& output_vtu, nlohmann::json* report, std::string* error);
 
 }  // namespace cli

@@ -28,7 +28,8 @@ nlohmann::json SceneToJson(const LoadedScene& scene) {
           {"tets", scene.mesh.num_tets()},
           {"symmetry", scene.group->Name()},
           {"fix", FixedRegionsToString(scene.fixed_regions)},
-          {"constraints", setup.constraints() == ConstraintModel::kPointPairs ? "point_pairs" : "dirichlet"},
+          {"constraints",
+           setup.constraints() == ConstraintModel::kPointPairs ? "point_pairs" : "dirichlet"},
           {"constraint_points", setup.constraint_points().size()},
           {"fixed_nodes", setup.num_fixed_nodes()},
           {"free_dofs", setup.dofs().num_free()},
@@ -61,7 +62,8 @@ bool WriteResultVtu(const std::string& path, const LoadedScene& scene, const Eig
       point_data.push_back(displacement_field("displacement", evaluations[0].displacement));
       point_data.push_back(VtuField{"deviation", evaluations[0].deviation});
     }
-    point_data.push_back(displacement_field("displacement_" + load_names[j], evaluations[j].displacement));
+    point_data.push_back(
+        displacement_field("displacement_" + load_names[j], evaluations[j].displacement));
     point_data.push_back(VtuField{"deviation_" + load_names[j], evaluations[j].deviation});
   }
   Eigen::VectorXd fixed(num_nodes);

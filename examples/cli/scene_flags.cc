@@ -28,30 +28,34 @@ DEFINE_string(fix, "",
               "Fixed regions separated by ';': box:xmin,ymin,zmin,xmax,ymax,zmax | "
               "cylinder:px,py,pz:ax,ay,az:r | sphere:cx,cy,cz:r | slab:px,py,pz:nx,ny,nz:d");
 DEFINE_string(constraints, "dirichlet",
-              "How the --fix regions hold the mesh. Options are: dirichlet (the nodes inside, exactly), point_pairs "
-              "(those nodes and their images under the group, by stiff springs: a symmetric set, the paper's model).");
+              "How the --fix regions hold the mesh. Options are: dirichlet (the nodes inside, "
+              "exactly), point_pairs "
+              "(those nodes and their images under the group, by stiff springs: a symmetric set, "
+              "the paper's model).");
 DEFINE_double(youngs_modulus, 1e4, "Young's modulus E of the unscaled material.");
 DEFINE_double(poisson_ratio, 0.3, "Poisson's ratio nu.");
 DEFINE_double(density, 1.0, "Mass density (lumped mass).");
-DEFINE_string(load, "scene",
-              "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, bump:SEED, "
-              "tip:SEED, band:K (symmat/symmetry/symmetric_loads.h); "
-              "'all' for every named load symmetric under the group; 'scene' for the scene's loads.");
-DEFINE_string(material, "", ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
+DEFINE_string(
+    load, "scene",
+    "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, "
+    "bump:SEED, "
+    "tip:SEED, band:K (symmat/symmetry/symmetric_loads.h); "
+    "'all' for every named load symmetric under the group; 'scene' for the scene's loads.");
+DEFINE_string(material, "",
+              ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
 DEFINE_string(report, "", "Output report .json.");
 DEFINE_string(vtu_encoding, "base64", "Output .vtu encoding: base64 or ascii.");
-DEFINE_int32(blas_threads, 1,
-             "Threads of the BLAS behind the sparse Cholesky (OpenBLAS only; 1 is the measured best on "
-             "small machines, see BUILD_NOTES.md).");
+DEFINE_int32(
+    blas_threads, 1,
+    "Threads of the BLAS behind the sparse Cholesky (OpenBLAS only; 1 is the measured best on "
+    "small machines, see BUILD_NOTES.md).");
 
 namespace symmat {
 namespace cli {
 namespace {
 
-bool FlagSet(const char* name) {
-  return !gflags::GetCommandLineFlagInfoOrDie(name).is_default;
-}
+bool FlagSet(const char* name) { return !gflags::GetCommandLineFlagInfoOrDie(name).is_default; }
 
 const VtuField* FindField(const std::vector<VtuField>& fields, const std::string& name) {
   for (const VtuField& f : fields) {
@@ -101,8 +105,8 @@ bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* erro
   for (int e = 0; e < num_tets; ++e) {
     if (!(s->values(e, 0) > 0) || !std::isfinite(s->values(e, 0))) {
       std::ostringstream msg;
-      msg << "--material=" << path << ": stiffness_scale of element " << e << " is " << s->values(e, 0)
-          << "; it must be positive and finite";
+      msg << "--material=" << path << ": stiffness_scale of element " << e << " is "
+          << s->values(e, 0) << "; it must be positive and finite";
       *error = msg.str();
       return false;
     }
@@ -110,7 +114,8 @@ bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* erro
   scene->stiffness_scale = s->values.col(0);
   if (const VtuField* r = FindField(point_data, "mass_scale")) {
     if (r->values.cols() != 1 || !(r->values.array() > 0).all() || !r->values.allFinite()) {
-      *error = "--material=" + path + ": point data 'mass_scale' must be one positive finite value per node";
+      *error = "--material=" + path +
+               ": point data 'mass_scale' must be one positive finite value per node";
       return false;
     }
     scene->mass_scale = r->values.col(0);
@@ -125,7 +130,9 @@ bool ReadMaterial(const std::string& path, LoadedScene* scene, std::string* erro
 bool CheckOutputPath(const char* flag, const std::string& path, std::string* error) {
   if (path.empty()) return true;
   const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string dir = slash == std::string::npos ? "."
+                          : slash == 0               ? "/"
+                                                     : path.substr(0, slash);
   struct stat info;
   std::string reason;
   if (slash + 1 == path.size()) {
@@ -149,7 +156,8 @@ bool CheckOutputPath(const char* flag, const std::string& path, std::string* err
 bool LoadScene(LoadedScene* scene, std::string* error) {
   SceneConfig& config = scene->config;
   VtuEncoding encoding;
-  if (!CheckOutputPath("output", FLAGS_output, error) || !CheckOutputPath("report", FLAGS_report, error) ||
+  if (!CheckOutputPath("output", FLAGS_output, error) ||
+      !CheckOutputPath("report", FLAGS_report, error) ||
       !ParseEncoding(FLAGS_vtu_encoding, &encoding, error)) {
     return false;
   }
@@ -158,7 +166,8 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
     return false;
   }
   SetBlasThreads(FLAGS_blas_threads);
-  const bool scene_given = FlagSet("scene") || !(FlagSet("mesh") && FlagSet("symmetry") && FlagSet("fix"));
+  const bool scene_given =
+      FlagSet("scene") || !(FlagSet("mesh") && FlagSet("symmetry") && FlagSet("fix"));
   if (scene_given && !ReadSceneConfig(FLAGS_scene, &config, error)) {
     *error = "--scene: " + *error;
     return false;
@@ -170,7 +179,8 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
     *error = "--constraints: expected dirichlet or point_pairs, got '" + FLAGS_constraints + "'";
     return false;
   }
-  if (FlagSet("youngs_modulus") || !scene_given) config.material.youngs_modulus = FLAGS_youngs_modulus;
+  if (FlagSet("youngs_modulus") || !scene_given)
+    config.material.youngs_modulus = FLAGS_youngs_modulus;
   if (FlagSet("poisson_ratio") || !scene_given) config.material.poisson_ratio = FLAGS_poisson_ratio;
   if (FlagSet("density") || !scene_given) config.material.density = FLAGS_density;
   if (config.name.empty()) config.name = config.mesh_path;
@@ -197,13 +207,14 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   return ReadMaterial(FLAGS_material, scene, error);
 }
 
-bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::vector<std::string>* names,
-                      std::string* error) {
+bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
+                      std::vector<std::string>* names, std::string* error) {
   names->clear();
   if (flag == "all") {
     *names = SymmetricLoadNames(scene.mesh, *scene.group);
   } else if (flag == "scene") {
-    *names = scene.config.loads.empty() ? SymmetricLoadNames(scene.mesh, *scene.group) : scene.config.loads;
+    *names = scene.config.loads.empty() ? SymmetricLoadNames(scene.mesh, *scene.group)
+                                        : scene.config.loads;
     if (FlagSet("symmetry")) {
       // --symmetry replaced the scene's group: its loads need not be symmetric under the new one.
       std::vector<std::string> kept;
@@ -213,7 +224,8 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::ve
         if (MakeSymmetricLoad(name, scene.mesh, *scene.group, &load, &reason)) {
           kept.push_back(name);
         } else {
-          std::fprintf(stderr, "note: scene load '%s' left out: %s\n", name.c_str(), reason.c_str());
+          std::fprintf(stderr, "note: scene load '%s' left out: %s\n", name.c_str(),
+                       reason.c_str());
         }
       }
       *names = kept;
@@ -232,9 +244,10 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::ve
   return true;
 }
 
-bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
-                std::string* error) {
-  if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(), loads, error)) {
+bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names,
+                Eigen::MatrixXd* loads, std::string* error) {
+  if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(), loads,
+                            error)) {
     *error = "--load: " + *error;
     return false;
   }

@@ -53,12 +53,12 @@ bool LoadScene(LoadedScene* scene, std::string* error);
 
 // The loads --load asks for: a comma-separated list of names, "all" for every named load that
 // is symmetric under the group, "scene" for the scene file's loads (the default).
-bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag, std::vector<std::string>* names,
-                      std::string* error);
+bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
+                      std::vector<std::string>* names, std::string* error);
 
 // Nodal forces (3 #V by L) of the named loads.
-bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names, Eigen::MatrixXd* loads,
-                std::string* error);
+bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names,
+                Eigen::MatrixXd* loads, std::string* error);
 
 bool ParseEncoding(const std::string& flag, VtuEncoding* encoding, std::string* error);
 

@@ -19,18 +19,21 @@ bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const E
   report->max_acceleration = 0;
   for (int j = 0; j < a.cols(); ++j) {
     report->loads.push_back(MeasureAsymmetry(setup.boundary_operator(), a.col(j)));
-    report->max_acceleration = std::max(report->max_acceleration, report->loads.back().max_displacement);
+    report->max_acceleration =
+        std::max(report->max_acceleration, report->loads.back().max_displacement);
   }
   report->free_mass = MassParameterization(system.lumped_mass(), setup.node_is_fixed()).FreeMass(r);
-  return LowestEigenfrequencies(setup.assembler(), s, system.FreeDofMass(r), num_frequencies, &report->omega,
-                                error);
+  return LowestEigenfrequencies(setup.assembler(), s, system.FreeDofMass(r), num_frequencies,
+                                &report->omega, error);
 }
 
-double LargestPerLoadAccelerationChange(const MassStateReport& before, const MassStateReport& after) {
+double LargestPerLoadAccelerationChange(const MassStateReport& before,
+                                        const MassStateReport& after) {
   double change = 0;
   for (size_t j = 0; j < before.loads.size(); ++j) {
     const double reference = before.loads[j].max_displacement;
-    if (reference > 0) change = std::max(change, std::abs(after.loads[j].max_displacement / reference - 1));
+    if (reference > 0)
+      change = std::max(change, std::abs(after.loads[j].max_displacement / reference - 1));
   }
   return change;
 }

@@ -31,7 +31,8 @@ bool ReportMassState(const StaticSetup& setup, const Eigen::VectorXd& s, const E
 // The largest relative change of one load's largest |a| between two reports of the same loads:
 // max_j abs(max_n |a_jn(after)| / max_n |a_jn(before)| - 1). Stricter than comparing the largest
 // |a| over all loads, which only sees the load with the largest accelerations.
-double LargestPerLoadAccelerationChange(const MassStateReport& before, const MassStateReport& after);
+double LargestPerLoadAccelerationChange(const MassStateReport& before,
+                                        const MassStateReport& after);
 
 // The largest relative change of the reported eigenfrequencies: max_k abs(omega_k(after) /
 // omega_k(before) - 1).

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include <glog/logging.h>
 #include <Eigen/LU>
 #include <Eigen/SVD>
-#include <glog/logging.h>
 
 #include "symmat/fem/tet_geometry.h"
 
@@ -29,17 +29,20 @@ Eigen::Matrix3d PolarRotation(const Eigen::Matrix3d& F) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d U = svd.matrixU();
   const Eigen::Matrix3d V = svd.matrixV();
-  if ((U * V.transpose()).determinant() < 0) U.col(2) = -U.col(2);  // singular values sorted: 2 is least
+  if ((U * V.transpose()).determinant() < 0)
+    U.col(2) = -U.col(2);  // singular values sorted: 2 is least
   return U * V.transpose();
 }
 
-CorotationalElasticity::CorotationalElasticity(const TetMesh& mesh, const StiffnessAssembler& assembler,
+CorotationalElasticity::CorotationalElasticity(const TetMesh& mesh,
+                                               const StiffnessAssembler& assembler,
                                                const Eigen::VectorXd& s)
     : mesh_(mesh), assembler_(assembler), s_(s) {
   CHECK_EQ(s.size(), mesh.num_tets());
   CHECK_EQ(assembler.num_tets(), mesh.num_tets());
   rest_edges_inverse_.resize(mesh.num_tets());
-  for (int e = 0; e < mesh.num_tets(); ++e) rest_edges_inverse_[e] = EdgeMatrix(RestCorners(mesh, e)).inverse();
+  for (int e = 0; e < mesh.num_tets(); ++e)
+    rest_edges_inverse_[e] = EdgeMatrix(RestCorners(mesh, e)).inverse();
   Eigen::SparseMatrix<double> K;
   assembler.Assemble(Eigen::VectorXd::Ones(mesh.num_tets()), &K);
   const DofMap& dofs = assembler.dofs();
@@ -82,7 +85,8 @@ void CorotationalElasticity::Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd*
     const Eigen::Matrix3d R = Rotation(e, u, &x);
     for (int a = 0; a < 4; ++a) R12.block<3, 3>(3 * a, 3 * a) = R;
     const Eigen::Matrix<double, 12, 12>& Ke = assembler_.element_stiffness(e);
-    const Eigen::Matrix<double, 12, 1> f = -s_[e] * (R12 * (Ke * (R12.transpose() * x - RestCorners(mesh_, e))));
+    const Eigen::Matrix<double, 12, 1> f =
+        -s_[e] * (R12 * (Ke * (R12.transpose() * x - RestCorners(mesh_, e))));
     for (int a = 0; a < 4; ++a) forces->segment<3>(3 * mesh_.T(e, a)) += f.segment<3>(3 * a);
     if (K == nullptr) continue;
     const Eigen::Matrix<double, 12, 12> KR = s_[e] * (R12 * Ke * R12.transpose());

@@ -32,12 +32,14 @@ Eigen::Matrix3d PolarRotation(const Eigen::Matrix3d& F);
 class CorotationalElasticity {
  public:
   // mesh, assembler: outlive this object (assembler built on mesh). s: #T stiffness scales.
-  CorotationalElasticity(const TetMesh& mesh, const StiffnessAssembler& assembler, const Eigen::VectorXd& s);
+  CorotationalElasticity(const TetMesh& mesh, const StiffnessAssembler& assembler,
+                         const Eigen::VectorXd& s);
 
   // For full displacements u (3 #V): the elastic forces (3 #V, full numbering, including the
   // reactions at fixed dofs) and, if K is not null, the warped stiffness on the free dofs (lower
   // triangle, the pattern of StiffnessAssembler::Assemble(); K is reset to it if needed).
-  void Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* forces, Eigen::SparseMatrix<double>* K) const;
+  void Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* forces,
+                Eigen::SparseMatrix<double>* K) const;
 
   // The elastic energy sum_e s_e d_e^T K_e d_e / 2, d_e = R_e^T x_e - X_e.
   double Energy(const Eigen::VectorXd& u) const;

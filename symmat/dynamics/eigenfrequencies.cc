@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glog/logging.h>
 #include <Spectra/SymEigsSolver.h>
+#include <glog/logging.h>
 
 #include "symmat/fem/sparse_cholesky.h"
 

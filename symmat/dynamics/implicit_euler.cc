@@ -6,8 +6,8 @@
 
 namespace symmat {
 
-ImplicitEuler::ImplicitEuler(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::VectorXd& r,
-                             const ImplicitEulerOptions& options)
+ImplicitEuler::ImplicitEuler(const StaticSetup& setup, const Eigen::VectorXd& s,
+                             const Eigen::VectorXd& r, const ImplicitEulerOptions& options)
     : setup_(setup), s_(s), options_(options) {
   CHECK_EQ(s.size(), setup.mesh().num_tets());
   CHECK_EQ(r.size(), setup.mesh().num_nodes());
@@ -80,7 +80,8 @@ Eigen::VectorXd ImplicitEuler::velocity() const { return Expand(setup_.dofs(), v
 double ImplicitEuler::Energy() const {
   const double kinetic = 0.5 * v_.dot(dof_mass_.cwiseProduct(v_));
   if (corotational_) return kinetic + corotational_->Energy(displacement());
-  return kinetic + 0.5 * u_.dot(K_.selfadjointView<Eigen::Lower>() * u_);  // K_ = K(s), never changed
+  return kinetic +
+         0.5 * u_.dot(K_.selfadjointView<Eigen::Lower>() * u_);  // K_ = K(s), never changed
 }
 
 }  // namespace symmat

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <complex>
 
-#include <Eigen/Eigenvalues>
 #include <glog/logging.h>
+#include <Eigen/Eigenvalues>
 
 namespace symmat {
 
-Markers ChooseMarkers(const TetMesh& mesh, const SymmetryGroup& group, const std::vector<bool>& node_is_fixed) {
+Markers ChooseMarkers(const TetMesh& mesh, const SymmetryGroup& group,
+                      const std::vector<bool>& node_is_fixed) {
   const std::vector<Isometry> elements = group.NonIdentityElements();
   int best = -1;
   double best_distance = -1;
@@ -37,13 +38,15 @@ Markers ChooseMarkers(const TetMesh& mesh, const SymmetryGroup& group, const std
   return markers;
 }
 
-std::vector<Eigen::MatrixXd> PulledBackTrajectories(const Markers& markers,
-                                                    const std::vector<Eigen::VectorXd>& displacements) {
+std::vector<Eigen::MatrixXd> PulledBackTrajectories(
+    const Markers& markers, const std::vector<Eigen::VectorXd>& displacements) {
   std::vector<Eigen::MatrixXd> trajectories(markers.nodes.size(),
                                             Eigen::MatrixXd(displacements.size(), 3));
   for (size_t k = 0; k < markers.nodes.size(); ++k)
     for (size_t t = 0; t < displacements.size(); ++t) {
-      trajectories[k].row(t) = (markers.T[k].transpose() * displacements[t].segment<3>(3 * markers.nodes[k])).transpose();
+      trajectories[k].row(t) =
+          (markers.T[k].transpose() * displacements[t].segment<3>(3 * markers.nodes[k]))
+              .transpose();
     }
   return trajectories;
 }
@@ -71,7 +74,8 @@ PhaseSpread MarkerPhaseSpread(const std::vector<Eigen::MatrixXd>& trajectories, 
     if (power > best_power) best_power = power, result.frequency = f;
   }
   std::vector<std::complex<double>> phasors;
-  for (const Eigen::MatrixXd& t : trajectories) phasors.push_back(dft(t * direction, result.frequency));
+  for (const Eigen::MatrixXd& t : trajectories)
+    phasors.push_back(dft(t * direction, result.frequency));
   double amp_min = 1e300, amp_max = 0, amp_sum = 0;
   for (size_t a = 0; a < phasors.size(); ++a) {
     amp_min = std::min(amp_min, std::abs(phasors[a]));

@@ -8,7 +8,8 @@
 namespace symmat {
 namespace {
 
-void SetField(std::vector<VtuField>* fields, const std::string& name, const Eigen::MatrixXd& values) {
+void SetField(std::vector<VtuField>* fields, const std::string& name,
+              const Eigen::MatrixXd& values) {
   for (VtuField& f : *fields) {
     if (f.name == name) {
       f.values = values;
@@ -20,7 +21,8 @@ void SetField(std::vector<VtuField>* fields, const std::string& name, const Eige
 
 }  // namespace
 
-bool WriteMassScale(const std::string& path, const Eigen::VectorXd& r, double time_step, std::string* error) {
+bool WriteMassScale(const std::string& path, const Eigen::VectorXd& r, double time_step,
+                    std::string* error) {
   TetMesh mesh;
   std::vector<VtuField> point_data, cell_data;
   if (!ReadVtu(path, &mesh, &point_data, &cell_data, error)) return false;

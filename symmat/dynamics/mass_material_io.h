@@ -13,7 +13,8 @@ namespace symmat {
 
 // Reads the .vtu at path, replaces or adds point data mass_scale (r, #V) and mass_time_step
 // (time_step), and writes it back atomically with the same encoding choice (base64).
-bool WriteMassScale(const std::string& path, const Eigen::VectorXd& r, double time_step, std::string* error);
+bool WriteMassScale(const std::string& path, const Eigen::VectorXd& r, double time_step,
+                    std::string* error);
 
 // The trained time step of the material at path; *found = false when it has no mass_time_step.
 bool ReadMassTimeStep(const std::string& path, bool* found, double* time_step, std::string* error);

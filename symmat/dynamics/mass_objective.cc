@@ -8,13 +8,22 @@
 
 namespace symmat {
 
-MassObjective::MassObjective(RestAccelerationSystem* system, const MassParameterization* parameterization,
-                             const Eigen::SparseMatrix<double>& S_free, const Eigen::VectorXd& row_weights,
-                             const Eigen::MatrixXd& loads, const Eigen::VectorXd& dof_volumes,
-                             double weight_fidelity, double weight_reg, double weight_hinge)
-    : system_(system), parameterization_(parameterization), S_(S_free), St_(S_free.transpose()),
-      row_weights_(row_weights), dof_volumes_(dof_volumes), F_(loads), weight_fidelity_(weight_fidelity),
-      weight_reg_(weight_reg), weight_hinge_(weight_hinge) {
+MassObjective::MassObjective(RestAccelerationSystem* system,
+                             const MassParameterization* parameterization,
+                             const Eigen::SparseMatrix<double>& S_free,
+                             const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& loads,
+                             const Eigen::VectorXd& dof_volumes, double weight_fidelity,
+                             double weight_reg, double weight_hinge)
+    : system_(system),
+      parameterization_(parameterization),
+      S_(S_free),
+      St_(S_free.transpose()),
+      row_weights_(row_weights),
+      dof_volumes_(dof_volumes),
+      F_(loads),
+      weight_fidelity_(weight_fidelity),
+      weight_reg_(weight_reg),
+      weight_hinge_(weight_hinge) {
   CHECK(system != nullptr && parameterization != nullptr);
   CHECK_EQ(S_.cols(), F_.rows());
   CHECK_EQ(dof_volumes_.size(), F_.rows());
@@ -48,8 +57,9 @@ bool MassObjective::Initialize(std::string* error) {
   return true;
 }
 
-bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, Eigen::VectorXd* gradient,
-                                      MassObjectiveTerms* terms, std::string* error) const {
+bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value,
+                                      Eigen::VectorXd* gradient, MassObjectiveTerms* terms,
+                                      std::string* error) const {
   CHECK_GT(reference_, 0) << "Initialize() first";
   const Eigen::VectorXd r = parameterization_->MassScale(q);
   Eigen::MatrixXd A;
@@ -58,7 +68,8 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   const Eigen::MatrixXd SA = S_ * A;
   const Eigen::MatrixXd D = A - A0_;
   MassObjectiveTerms t;
-  const Eigen::VectorXd asymmetry = (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().transpose();
+  const Eigen::VectorXd asymmetry =
+      (row_weights_.asDiagonal() * SA.cwiseAbs2()).colwise().sum().transpose();
   t.asymmetry = asymmetry.dot(load_weights_) / reference_;
   GrowthHinge hinge;
   if (weight_hinge_ > 0) hinge = EvaluateGrowthHinge(asymmetry, asymmetry0_, weight_hinge_);
@@ -66,8 +77,10 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   t.fidelity = (dof_volumes_.asDiagonal() * D.cwiseAbs2()).colwise().sum().dot(load_weights_) / L;
   const Eigen::VectorXd& m = system_->lumped_mass();
   const double m_free = parameterization_->reference_free_mass();
-  for (int n : parameterization_->free_nodes()) t.regularizer += m[n] * (r[n] - 1) * (r[n] - 1) / m_free;
-  *value = t.asymmetry + weight_fidelity_ * t.fidelity + weight_reg_ * t.regularizer + weight_hinge_ * t.hinge;
+  for (int n : parameterization_->free_nodes())
+    t.regularizer += m[n] * (r[n] - 1) * (r[n] - 1) / m_free;
+  *value = t.asymmetry + weight_fidelity_ * t.fidelity + weight_reg_ * t.regularizer +
+           weight_hinge_ * t.hinge;
   if (terms != nullptr) *terms = t;
   if (!std::isfinite(*value)) {
     *error = "the mass objective is not finite";
@@ -85,8 +98,10 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
   Eigen::VectorXd dJ_dr = Eigen::VectorXd::Zero(r.size());
   const Eigen::VectorXd per_dof = Lambda.cwiseProduct(A).rowwise().sum();
   const std::vector<int>& dof_node = system_->dof_node();
-  for (size_t i = 0; i < dof_node.size(); ++i) dJ_dr[dof_node[i]] -= 2 * m[dof_node[i]] * per_dof[i];
-  for (int n : parameterization_->free_nodes()) dJ_dr[n] += 2 * weight_reg_ * m[n] * (r[n] - 1) / m_free;
+  for (size_t i = 0; i < dof_node.size(); ++i)
+    dJ_dr[dof_node[i]] -= 2 * m[dof_node[i]] * per_dof[i];
+  for (int n : parameterization_->free_nodes())
+    dJ_dr[n] += 2 * weight_reg_ * m[n] * (r[n] - 1) / m_free;
   *gradient = parameterization_->ChainGradient(q, dJ_dr);
   return true;
 }
@@ -94,7 +109,8 @@ bool MassObjective::EvaluateObjective(const Eigen::VectorXd& q, double* value, E
 bool MassObjective::Evaluate(const double* parameters, double* cost, double* gradient) const {
   const Eigen::Map<const Eigen::VectorXd> q(parameters, NumParameters());
   Eigen::VectorXd g;
-  if (!EvaluateObjective(q, cost, gradient != nullptr ? &g : nullptr, &last_terms_, &last_error_)) return false;
+  if (!EvaluateObjective(q, cost, gradient != nullptr ? &g : nullptr, &last_terms_, &last_error_))
+    return false;
   if (gradient != nullptr) Eigen::Map<Eigen::VectorXd>(gradient, NumParameters()) = g;
   return true;
 }

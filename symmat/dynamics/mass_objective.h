@@ -49,13 +49,14 @@ class MassObjective : public ceres::FirstOrderFunction {
   // row_weights: W. loads: num_free by L training loads. dof_volumes: W_v on the free dofs.
   MassObjective(RestAccelerationSystem* system, const MassParameterization* parameterization,
                 const Eigen::SparseMatrix<double>& S_free, const Eigen::VectorXd& row_weights,
-                const Eigen::MatrixXd& loads, const Eigen::VectorXd& dof_volumes, double weight_fidelity,
-                double weight_reg, double weight_hinge = 0);
+                const Eigen::MatrixXd& loads, const Eigen::VectorXd& dof_volumes,
+                double weight_fidelity, double weight_reg, double weight_hinge = 0);
 
   // Solves at r = 1 for a_i(1), w_i and F(1). Must succeed before Evaluate().
   bool Initialize(std::string* error);
 
-  // J(q) and (if not null) dJ/dq. False with *error on a failed factorization or a non-finite value.
+  // J(q) and (if not null) dJ/dq. False with *error on a failed factorization or a non-finite
+  // value.
   bool EvaluateObjective(const Eigen::VectorXd& q, double* value, Eigen::VectorXd* gradient,
                          MassObjectiveTerms* terms, std::string* error) const;
 
@@ -77,7 +78,7 @@ class MassObjective : public ceres::FirstOrderFunction {
   Eigen::VectorXd norms0_;        // |a_i(1)|^2_V
   Eigen::VectorXd asymmetry0_;    // A_i(1)
 
-  double reference_ = 0;          // F(1)
+  double reference_ = 0;  // F(1)
   mutable std::string last_error_;
   mutable MassObjectiveTerms last_terms_;
 };

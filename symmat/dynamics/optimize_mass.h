@@ -35,12 +35,12 @@ struct MassOptimizationOptions {
   double r_min = 0.2;
   double r_max = 5.0;
   double weight_fidelity = 30.0;  // w_f
-  double weight_reg = 0.1;       // w_r
-  double weight_hinge = 100.0;   // w_h: no training load worse (MassObjective's P)
-  int num_random_loads = 40;     // random:first_seed ... (must stay below the held-out 1001)
-  int num_bump_loads = 20;       // bump:first_seed ...
+  double weight_reg = 0.1;        // w_r
+  double weight_hinge = 100.0;    // w_h: no training load worse (MassObjective's P)
+  int num_random_loads = 40;      // random:first_seed ... (must stay below the held-out 1001)
+  int num_bump_loads = 20;        // bump:first_seed ...
   int first_seed = 1;
-  bool band_loads = true;        // also train on the band loads (BandLoadNames)
+  bool band_loads = true;  // also train on the band loads (BandLoadNames)
   // Where the asymmetry of the training accelerations is sampled: the boundary nodes of
   // Omega_1, where the reports measure it, or all its nodes (BUILD_NOTES.md, "Mass step").
   SampleSet samples = SampleSet::kBoundaryNodes;
@@ -49,12 +49,12 @@ struct MassOptimizationOptions {
   bool progress = true;  // one line per iteration on stderr
   // Safeguard on validation loads that neither training nor the held-out set uses
   // (random:501... and bump:501..., num_validation_loads of each; 0: no safeguard). The result is
-  // r(t) = MassScale(1 + t (q - 1)) for the largest t = k / num_safeguard_steps (k = n ... 0) at which every
-  // validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least min_validation_ratio (1: no
-  // load's acceleration asymmetry grows), the five lowest eigenfrequencies move by at
-  // most max_frequency_change and each validation load's largest |a| by at most
-  // max_acceleration_change (relative; LargestPerLoadAccelerationChange);
-  // t = 0 is r = 1 (BUILD_NOTES.md, "Mass step").
+  // r(t) = MassScale(1 + t (q - 1)) for the largest t = k / num_safeguard_steps (k = n ... 0)
+  // at which every validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least
+  // min_validation_ratio (1: no load's acceleration asymmetry grows), the five lowest
+  // eigenfrequencies move by at most max_frequency_change and each validation load's largest |a|
+  // by at most max_acceleration_change (relative; LargestPerLoadAccelerationChange); t = 0 is
+  // r = 1 (BUILD_NOTES.md, "Mass step").
   int num_validation_loads = 10;
   double min_validation_ratio = 1.0;
   double max_frequency_change = 0.015;
@@ -71,7 +71,8 @@ struct MassOptimizationResult {
   std::vector<std::string> training_loads;
   std::vector<std::string> validation_loads;
   double step = 1;  // the safeguard's t (1: the optimizer's r unchanged, 0: r = 1)
-  double validation_worst_ratio = 0;   // at step: min over validation loads of l2_rel(r = 1) / l2_rel(r)
+  // At step: min over validation loads of l2_rel(r = 1) / l2_rel(r).
+  double validation_worst_ratio = 0;
   double validation_median_ratio = 0;  // at step
   double seconds = 0;
 };
@@ -79,8 +80,9 @@ struct MassOptimizationResult {
 // Returns false (with *error) only when nothing usable was produced (bad options, a training
 // load that is not symmetric, A(1) not factorizable). A failure during the iterations keeps the
 // best r found and returns true with summary.success = false.
-bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s, const MassOptimizationOptions& options,
-                  MassOptimizationResult* result, std::string* error);
+bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s,
+                  const MassOptimizationOptions& options, MassOptimizationResult* result,
+                  std::string* error);
 
 }  // namespace symmat
 

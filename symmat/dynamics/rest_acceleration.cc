@@ -8,7 +8,9 @@ namespace symmat {
 
 RestAccelerationSystem::RestAccelerationSystem(const StaticSetup& setup, const Eigen::VectorXd& s,
                                                double time_step)
-    : setup_(setup), s_(s), time_step_(time_step),
+    : setup_(setup),
+      s_(s),
+      time_step_(time_step),
       lumped_mass_(setup.material().density * setup.nodal_volumes()) {
   CHECK_EQ(s.size(), setup.mesh().num_tets());
   CHECK_GT(time_step, 0);
@@ -21,7 +23,8 @@ bool RestAccelerationSystem::Initialize(std::string* error) {
   setup_.assembler().Assemble(s_, &h2K_);
   h2K_ *= time_step_ * time_step_;
   A_ = h2K_;
-  setup_.assembler().AddDiagonal(FreeDofMass(Eigen::VectorXd::Ones(setup_.mesh().num_nodes())), &A_);
+  setup_.assembler().AddDiagonal(FreeDofMass(Eigen::VectorXd::Ones(setup_.mesh().num_nodes())),
+                                 &A_);
   return cholesky_.Analyze(A_, error);
 }
 
@@ -43,14 +46,16 @@ bool RestAccelerationSystem::Factorize(const Eigen::VectorXd& r, std::string* er
   return true;
 }
 
-bool RestAccelerationSystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const {
+bool RestAccelerationSystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X,
+                                   std::string* error) const {
   return cholesky_.Solve(B, X, error);
 }
 
 bool RestAccelerationSystem::Accelerations(const Eigen::VectorXd& r, const Eigen::MatrixXd& loads,
                                            Eigen::MatrixXd* accelerations, std::string* error) {
   Eigen::MatrixXd a_free;
-  if (!Factorize(r, error) || !Solve(RestrictRows(setup_.dofs(), loads), &a_free, error)) return false;
+  if (!Factorize(r, error) || !Solve(RestrictRows(setup_.dofs(), loads), &a_free, error))
+    return false;
   *accelerations = ExpandRows(setup_.dofs(), a_free);
   return true;
 }

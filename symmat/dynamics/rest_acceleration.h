@@ -32,8 +32,8 @@ class RestAccelerationSystem {
   // X = A(r)^{-1} B for num_free by k right-hand sides (after a successful Factorize()).
   bool Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const;
   // Accelerations (3 #V by L, zero at fixed nodes) for full nodal loads (3 #V by L) at r.
-  bool Accelerations(const Eigen::VectorXd& r, const Eigen::MatrixXd& loads, Eigen::MatrixXd* accelerations,
-                     std::string* error);
+  bool Accelerations(const Eigen::VectorXd& r, const Eigen::MatrixXd& loads,
+                     Eigen::MatrixXd* accelerations, std::string* error);
 
   // The mass r_n m_n of each free dof's node (num_free entries).
   Eigen::VectorXd FreeDofMass(const Eigen::VectorXd& r) const;

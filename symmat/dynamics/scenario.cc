@@ -21,7 +21,8 @@ bool ParseScenarioKind(const std::string& name, ScenarioKind* kind, std::string*
 double ScenarioLoadFactor(const Scenario& scenario, int step, double time_step) {
   CHECK_GE(step, 0);
   CHECK_GT(time_step, 0);
-  if (scenario.kind == ScenarioKind::kImpulse) return step < scenario.num_impulse_steps ? scenario.amplitude : 0.0;
+  if (scenario.kind == ScenarioKind::kImpulse)
+    return step < scenario.num_impulse_steps ? scenario.amplitude : 0.0;
   CHECK_GT(scenario.period, 0);
   return scenario.amplitude * std::sin(2 * M_PI * step * time_step / scenario.period);
 }

@@ -25,7 +25,8 @@ void ScaledGradient(const Element& element, const Eigen::MatrixXd& X, Eigen::Mat
 }  // namespace
 
 AdjointGather::AdjointGather(const TetMesh& mesh, const StiffnessAssembler& assembler) {
-  const Eigen::Vector2d lame = LameParameters(assembler.youngs_modulus(), assembler.poisson_ratio());
+  const Eigen::Vector2d lame =
+      LameParameters(assembler.youngs_modulus(), assembler.poisson_ratio());
   lame_lambda_ = lame[0];
   lame_mu_ = lame[1];
   const std::vector<int>& full_to_free = assembler.dofs().full_to_free;
@@ -45,7 +46,8 @@ AdjointGather::AdjointGather(const TetMesh& mesh, const StiffnessAssembler& asse
   }
 }
 
-void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt, Eigen::VectorXd* g) const {
+void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt,
+                           Eigen::VectorXd* g) const {
   CHECK_EQ(Ut.rows(), Lt.rows());
   CHECK_EQ(Ut.cols(), Lt.cols());
   g->resize(static_cast<Eigen::Index>(elements_.size()));
@@ -58,10 +60,12 @@ void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt,
       ScaledGradient(elements_[e], Ut, &HU);
       ScaledGradient(elements_[e], Lt, &HL);
       // tr H = columns 0, 4, 8; H : H' summed over forces; H : H'^T pairs column 3k+j with 3j+k.
-      const double trace_product = (HL.col(0) + HL.col(4) + HL.col(8)).dot(HU.col(0) + HU.col(4) + HU.col(8));
+      const double trace_product =
+          (HL.col(0) + HL.col(4) + HL.col(8)).dot(HU.col(0) + HU.col(4) + HU.col(8));
       double double_dot = 0;
       for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 3; ++j) double_dot += HL.col(3 * k + j).dot(HU.col(3 * k + j) + HU.col(3 * j + k));
+        for (int j = 0; j < 3; ++j)
+          double_dot += HL.col(3 * k + j).dot(HU.col(3 * k + j) + HU.col(3 * j + k));
       (*g)[e] = lame_lambda_ * trace_product + lame_mu_ * double_dot;
     }
   }

@@ -11,7 +11,8 @@ namespace {
 
 // Copies the element's 12 dof columns of Xt (N by num_free, the transpose of a free-dof block)
 // into local (N by 12); fixed dofs give zero columns.
-void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs, Eigen::MatrixXd* local) {
+void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs,
+                   Eigen::MatrixXd* local) {
   for (int a = 0; a < 12; ++a) {
     if (dofs[a] >= 0) {
       local->col(a) = Xt.col(dofs[a]);
@@ -27,13 +28,20 @@ AsymmetryEnergy::AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* 
                                  const Eigen::SparseMatrix<double>& S_free,
                                  const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
                                  const Eigen::VectorXd& weights)
-    : assembler_(assembler), S_(S_free), St_(S_free.transpose()), row_weights_(row_weights),
-      F_(forces), num_forces_(forces.cols()), weights_(weights), gather_(mesh, *assembler) {
+    : assembler_(assembler),
+      S_(S_free),
+      St_(S_free.transpose()),
+      row_weights_(row_weights),
+      F_(forces),
+      num_forces_(forces.cols()),
+      weights_(weights),
+      gather_(mesh, *assembler) {
   const DofMap& dofs = assembler_->dofs();
   element_dofs_.resize(mesh.num_tets());
   for (int e = 0; e < mesh.num_tets(); ++e)
     for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 3; ++c) element_dofs_[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
+      for (int c = 0; c < 3; ++c)
+        element_dofs_[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
 }
 
 void AsymmetryEnergy::SetGuardLoads(const Eigen::MatrixXd& guards, double weight) {
@@ -54,7 +62,8 @@ bool AsymmetryEnergy::Initialize(std::string* error) {
   guard_reference_ = GuardAsymmetries();
   for (Eigen::Index j = 0; j < guard_reference_.size(); ++j) {
     if (!(guard_reference_[j] > 0)) {
-      *error = "guard load " + std::to_string(j + 1) + " of " + std::to_string(guard_reference_.size()) +
+      *error = "guard load " + std::to_string(j + 1) + " of " +
+               std::to_string(guard_reference_.size()) +
                " gives no asymmetry at s = 1 (nothing to guard)";
       return false;
     }
@@ -78,11 +87,17 @@ bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* 
 }
 
 double AsymmetryEnergy::UnnormalizedValue() const {
-  return (row_weights_.asDiagonal() * SU_.leftCols(num_forces_).cwiseAbs2()).colwise().sum().dot(weights_);
+  return (row_weights_.asDiagonal() * SU_.leftCols(num_forces_).cwiseAbs2())
+      .colwise()
+      .sum()
+      .dot(weights_);
 }
 
 Eigen::VectorXd AsymmetryEnergy::GuardAsymmetries() const {
-  return (row_weights_.asDiagonal() * SU_.rightCols(F_.cols() - num_forces_).cwiseAbs2()).colwise().sum().transpose();
+  return (row_weights_.asDiagonal() * SU_.rightCols(F_.cols() - num_forces_).cwiseAbs2())
+      .colwise()
+      .sum()
+      .transpose();
 }
 
 bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient,
@@ -111,7 +126,8 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
     c.tail(num_guards) = hinge.derivative;
   }
   Eigen::MatrixXd L;
-  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * c.asDiagonal()), &L, error)) return false;
+  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * c.asDiagonal()), &L, error))
+    return false;
   // dF/ds_e = -2 / F(1) sum_i lambda_{i,e}^T K_e u_{i,e} (the weights are in lambda).
   gather_.Gather(U_.transpose(), L.transpose(), gradient);
   *gradient *= -2.0 / reference_;
@@ -155,15 +171,15 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   const int num_tets = static_cast<int>(element_dofs_.size());
   const Eigen::VectorXd sqrt_w = row_weights_.cwiseSqrt();
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
-  Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) = sqrt_w.asDiagonal() * SU_.leftCols(N) * c.asDiagonal();
+  Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) =
+      sqrt_w.asDiagonal() * SU_.leftCols(N) * c.asDiagonal();
   if (jacobian == nullptr) return true;
   // B = K^{-1} S^T W^{1/2}: one solve per row of S.
   Eigen::MatrixXd B;
   const Eigen::SparseMatrix<double> rhs = St_ * sqrt_w.asDiagonal();
   if (!cholesky_.Solve(Eigen::MatrixXd(rhs), &B, error)) return false;
   // (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
-  Eigen::Map<Eigen::MatrixXd> J(
-      jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
+  Eigen::Map<Eigen::MatrixXd> J(jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
   const Eigen::MatrixXd Ut = U_.leftCols(N).transpose(), Bt = B.transpose();
 #pragma omp parallel
   {
@@ -172,8 +188,10 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
     for (int e = 0; e < num_tets; ++e) {
       GatherElement(Ut, element_dofs_[e], &Ue);
       GatherElement(Bt, element_dofs_[e], &Be);
-      const Eigen::MatrixXd column = Be * assembler_->element_stiffness(e) * Ue.transpose();  // rows x N
-      for (int i = 0; i < N; ++i) J.col(e).segment(static_cast<Eigen::Index>(i) * rows, rows) = -c[i] * column.col(i);
+      // rows x N
+      const Eigen::MatrixXd column = Be * assembler_->element_stiffness(e) * Ue.transpose();
+      for (int i = 0; i < N; ++i)
+        J.col(e).segment(static_cast<Eigen::Index>(i) * rows, rows) = -c[i] * column.col(i);
     }
   }
   return true;

@@ -31,9 +31,8 @@ class AsymmetryEnergy {
   // mesh: the tets the assembler was built on; assembler: outlives this object. S_free: S on
   // the free dofs; row_weights: W. forces: num_free by N; weights: N force weights w_i.
   AsymmetryEnergy(const TetMesh& mesh, const StiffnessAssembler* assembler,
-                  const Eigen::SparseMatrix<double>& S_free,
-                  const Eigen::VectorXd& row_weights, const Eigen::MatrixXd& forces,
-                  const Eigen::VectorXd& weights);
+                  const Eigen::SparseMatrix<double>& S_free, const Eigen::VectorXd& row_weights,
+                  const Eigen::MatrixXd& forces, const Eigen::VectorXd& weights);
 
   // Optional, before Initialize(): guard loads (num_free by L), none of which may get more
   // asymmetric than at s = 1. Evaluate() then adds the hinge penalty
@@ -51,7 +50,8 @@ class AsymmetryEnergy {
 
   // value = F(s) / F(1) (+ w_g P(s) with guard loads); gradient (if not null) = its derivative,
   // #T entries. False with a message when K(s) is not positive definite or a value is not finite.
-  bool Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient, std::string* error);
+  bool Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient,
+                std::string* error);
 
   // P(s) of the last Evaluate() (0 without guard loads) and the guards' A_j(s) / A_j(1).
   double last_guard_penalty() const { return guard_penalty_; }
@@ -67,7 +67,8 @@ class AsymmetryEnergy {
   // not null, their dense Jacobian (N rows(S) by #T, column-major: one element's column is
   // contiguous, as a Ceres parameter block of size 1 wants it). The Jacobian
   // costs rows(S) extra solves: for small scenes only.
-  bool EvaluateResiduals(const Eigen::VectorXd& s, double* residuals, double* jacobian, std::string* error);
+  bool EvaluateResiduals(const Eigen::VectorXd& s, double* residuals, double* jacobian,
+                         std::string* error);
 
   double reference_value() const { return reference_; }  // F(1)
   int num_tets() const { return assembler_->num_tets(); }

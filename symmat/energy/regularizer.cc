@@ -11,7 +11,8 @@ double Regularizer::Value(const Eigen::VectorXd& s) const {
   return relative_volumes_.dot((s.array() - 1.0).square().matrix());
 }
 
-void Regularizer::AddGradient(const Eigen::VectorXd& s, double weight, Eigen::VectorXd* gradient) const {
+void Regularizer::AddGradient(const Eigen::VectorXd& s, double weight,
+                              Eigen::VectorXd* gradient) const {
   *gradient += (2.0 * weight) * relative_volumes_.cwiseProduct((s.array() - 1.0).matrix());
 }
 

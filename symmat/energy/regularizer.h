@@ -29,7 +29,8 @@ class RegularizerResidual : public ceres::SizedCostFunction<1, 1> {
  public:
   // weight: w_r; relative_volume: vol_e / V.
   RegularizerResidual(double weight, double relative_volume);
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
 
  private:
   double scale_;

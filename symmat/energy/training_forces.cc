@@ -43,7 +43,8 @@ Eigen::SparseMatrix<double> PrincipalSubmatrix(const Eigen::SparseMatrix<double>
   std::vector<Eigen::Triplet<double>> entries;
   for (int c = 0; c < lower.outerSize(); ++c)
     for (Eigen::SparseMatrix<double>::InnerIterator it(lower, c); it; ++it) {
-      if (index[it.row()] >= 0 && index[it.col()] >= 0) entries.emplace_back(index[it.row()], index[it.col()], it.value());
+      if (index[it.row()] >= 0 && index[it.col()] >= 0)
+        entries.emplace_back(index[it.row()], index[it.col()], it.value());
     }
   Eigen::SparseMatrix<double> sub(keep.size(), keep.size());
   sub.setFromTriplets(entries.begin(), entries.end());
@@ -126,7 +127,8 @@ bool ComputeTrainingForces(const StiffnessAssembler& assembler,
     const Eigen::VectorXd z = Y.col(j).cwiseQuotient(sqrt_b);  // z^T B z = 1
     forces->max_kernel_residual =
         std::max(forces->max_kernel_residual, (sqrt_w.cwiseProduct(S * z)).norm());
-    const Eigen::VectorXd f = options.model == ForceModel::kDensity ? Eigen::VectorXd(b.cwiseProduct(z)) : z;
+    const Eigen::VectorXd f =
+        options.model == ForceModel::kDensity ? Eigen::VectorXd(b.cwiseProduct(z)) : z;
     for (int i = 0; i < n; ++i) forces->F(keep[i], j) = f[i];
   }
   return true;

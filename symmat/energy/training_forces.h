@@ -1,15 +1,17 @@
 // Training forces: the lowest symmetric load modes (METHOD.md section 5, paper eq. 25).
 //
 // The modes solve  K(1) z = lambda W_v z  inside Ker(S), on the free dofs (kNodal: only those
-// that S touches, as in the paper). Instead of a dense SVD of S (the paper), the kernel constraint is imposed by a stiff
-// penalty: the N smallest eigenpairs of  (K + rho S^T W S) z = lambda W_v z  are found by
-// shift-invert Lanczos (Spectra) on one sparse Cholesky factorization. A mode that violates S z = 0
-// pays rho |W^{1/2} S z|^2, with rho = penalty * tr(K) / tr(S^T W S) (a unitless penalty), so
-// the modes found are symmetric to about lambda / rho; TrainingForces::max_kernel_residual reports
-// the largest |W^{1/2} S z| / |W_v^{1/2} z| actually reached.
+// that S touches, as in the paper). Instead of a dense SVD of S (the paper), the kernel
+// constraint is imposed by a stiff penalty: the N smallest eigenpairs of
+// (K + rho S^T W S) z = lambda W_v z are found by shift-invert Lanczos (Spectra) on one sparse
+// Cholesky factorization. A mode that violates S z = 0 pays rho |W^{1/2} S z|^2, with
+// rho = penalty * tr(K) / tr(S^T W S) (a unitless penalty), so the modes found are symmetric to
+// about lambda / rho; TrainingForces::max_kernel_residual reports the largest
+// |W^{1/2} S z| / |W_v^{1/2} z| actually reached.
 //
 // The force of mode i is f_i = W_v z_i (kDensity: z_i read as a force density, consistent on
-// meshes with unequal elements) or f_i = z_i (kNodal: the paper's choice), with weight 1 / lambda_i.
+// meshes with unequal elements) or f_i = z_i (kNodal: the paper's choice), with weight
+// 1 / lambda_i.
 #ifndef SYMMAT_ENERGY_TRAINING_FORCES_H_
 #define SYMMAT_ENERGY_TRAINING_FORCES_H_
 

@@ -140,14 +140,16 @@ void StiffnessAssembler::SetConstantTerm(const std::vector<Eigen::Triplet<double
     const auto begin = pattern_inner_.begin() + pattern_outer_[j];
     const auto end = pattern_inner_.begin() + pattern_outer_[j + 1];
     const auto at = std::lower_bound(begin, end, i);
-    CHECK(at != end && *at == i) << "constant term entry (" << i << ", " << j << ") is outside the pattern of K";
+    CHECK(at != end && *at == i) << "constant term entry (" << i << ", " << j
+                                 << ") is outside the pattern of K";
     constant_values_[at - pattern_inner_.begin()] += t.value();
   }
   constant_entries_ = lower_entries;
   if (lower_entries.empty()) constant_values_.clear();
 }
 
-void StiffnessAssembler::MultiplyConstantTerm(const Eigen::VectorXd& x_full, Eigen::VectorXd* y_full) const {
+void StiffnessAssembler::MultiplyConstantTerm(const Eigen::VectorXd& x_full,
+                                              Eigen::VectorXd* y_full) const {
   CHECK_EQ(x_full.size(), dofs_.num_full());
   CHECK_EQ(y_full->size(), dofs_.num_full());
   for (const Eigen::Triplet<double>& t : constant_entries_) {

@@ -32,8 +32,9 @@ class StiffnessAssembler {
   StiffnessAssembler(const TetMesh& mesh, const DofMap& dofs, double youngs_modulus,
                      double poisson_ratio);
 
-  // K = sum_e s_e K_e (+ the constant term, if set) over free dofs, lower triangle only. s: #T element scales (unitless).
-  // K: num_free() x num_free(); reset to the pattern unless it already has it.
+  // K = sum_e s_e K_e (+ the constant term, if set) over free dofs, lower triangle only.
+  // s: #T element scales (unitless). K: num_free() x num_free(); reset to the pattern unless it
+  // already has it.
   void Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<double>* K) const;
 
   // A term that does not depend on s, added by every later Assemble(): the penalty springs of

@@ -17,8 +17,8 @@ struct LoadEvaluation {
   AsymmetryMetrics boundary;      // the paper's samples: boundary nodes of Omega_1
   AsymmetryMetrics all_boundary;  // every boundary node of the mesh (any choice of Omega_1)
   AsymmetryMetrics volume;        // every node of Omega_1
-  Eigen::VectorXd displacement;  // 3 #V
-  Eigen::VectorXd deviation;     // #V per-node deviation (largest over the group elements)
+  Eigen::VectorXd displacement;   // 3 #V
+  Eigen::VectorXd deviation;      // #V per-node deviation (largest over the group elements)
 };
 
 // s: #T stiffness scales; loads: 3 #V by L nodal forces. One factorization, one block solve.

@@ -4,7 +4,8 @@
 
 namespace symmat {
 
-std::vector<PointConstraint> SymmetricPointConstraints(const TetMesh& mesh, const SymmetryGroup& group,
+std::vector<PointConstraint> SymmetricPointConstraints(const TetMesh& mesh,
+                                                       const SymmetryGroup& group,
                                                        const std::vector<bool>& selected,
                                                        const PointLocator& locator) {
   CHECK_EQ(static_cast<int>(selected.size()), mesh.num_nodes());
@@ -23,8 +24,8 @@ std::vector<PointConstraint> SymmetricPointConstraints(const TetMesh& mesh, cons
   return points;
 }
 
-std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstraint>& points, const DofMap& dofs,
-                                                   double kappa) {
+std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstraint>& points,
+                                                   const DofMap& dofs, double kappa) {
   std::vector<Eigen::Triplet<double>> entries;
   for (const PointConstraint& p : points) {
     for (int a = 0; a < 4; ++a)
@@ -32,7 +33,8 @@ std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstr
         const double w = kappa * p.weights[a] * p.weights[b];
         if (w == 0) continue;
         for (int c = 0; c < 3; ++c) {
-          const int i = dofs.full_to_free[3 * p.nodes[a] + c], j = dofs.full_to_free[3 * p.nodes[b] + c];
+          const int i = dofs.full_to_free[3 * p.nodes[a] + c],
+                    j = dofs.full_to_free[3 * p.nodes[b] + c];
           // Both orders of (a, b) are visited: keep the lower one of each pair, and the diagonal.
           if (i < 0 || j < 0 || i < j) continue;
           entries.emplace_back(i, j, w);
@@ -42,10 +44,12 @@ std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstr
   return entries;
 }
 
-Eigen::Matrix3Xd ConstrainedDisplacements(const std::vector<PointConstraint>& points, const Eigen::VectorXd& u) {
+Eigen::Matrix3Xd ConstrainedDisplacements(const std::vector<PointConstraint>& points,
+                                          const Eigen::VectorXd& u) {
   Eigen::Matrix3Xd d = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(points.size()));
   for (size_t k = 0; k < points.size(); ++k)
-    for (int a = 0; a < 4; ++a) d.col(k) += points[k].weights[a] * u.segment<3>(3 * points[k].nodes[a]);
+    for (int a = 0; a < 4; ++a)
+      d.col(k) += points[k].weights[a] * u.segment<3>(3 * points[k].nodes[a]);
   return d;
 }
 

@@ -33,17 +33,19 @@ struct PointConstraint {
 };
 
 // Every node with selected[n] and its images under the group's non-identity elements.
-std::vector<PointConstraint> SymmetricPointConstraints(const TetMesh& mesh, const SymmetryGroup& group,
+std::vector<PointConstraint> SymmetricPointConstraints(const TetMesh& mesh,
+                                                       const SymmetryGroup& group,
                                                        const std::vector<bool>& selected,
                                                        const PointLocator& locator);
 
 // The penalty springs kappa w_a w_b on the free dofs, lower triangle (row >= col), for
 // StiffnessAssembler::SetConstantTerm().
-std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstraint>& points, const DofMap& dofs,
-                                                   double kappa);
+std::vector<Eigen::Triplet<double>> PenaltyEntries(const std::vector<PointConstraint>& points,
+                                                   const DofMap& dofs, double kappa);
 
 // The interpolated displacement u(p) of each point (3 by #points) for full nodal u (3 #V).
-Eigen::Matrix3Xd ConstrainedDisplacements(const std::vector<PointConstraint>& points, const Eigen::VectorXd& u);
+Eigen::Matrix3Xd ConstrainedDisplacements(const std::vector<PointConstraint>& points,
+                                          const Eigen::VectorXd& u);
 
 }  // namespace symmat
 

@@ -35,9 +35,9 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
     *error = path + ": not a JSON object (check for a syntax error)";
     return false;
   }
-  static const std::set<std::string> kKeys = {"name", "mesh", "youngs_modulus", "poisson_ratio",
-                                              "density", "symmetry", "fix", "constraints", "loads",
-                                              "train_on_loads", "dynamics"};
+  static const std::set<std::string> kKeys = {
+      "name", "mesh",        "youngs_modulus", "poisson_ratio",  "density", "symmetry",
+      "fix",  "constraints", "loads",          "train_on_loads", "dynamics"};
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (!kKeys.count(it.key())) {
       *error = path + ": unknown key \"" + it.key() + "\"";
@@ -72,13 +72,15 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
       !get_number("youngs_modulus", &scene->material.youngs_modulus) ||
       !get_number("poisson_ratio", &scene->material.poisson_ratio) ||
       !get_number("density", &scene->material.density) ||
-      !get_bool("train_on_loads", &scene->train_on_loads) || !get_bool("dynamics", &scene->dynamics)) {
+      !get_bool("train_on_loads", &scene->train_on_loads) ||
+      !get_bool("dynamics", &scene->dynamics)) {
     return false;
   }
   scene->mesh_path = (!mesh.empty() && mesh[0] == '/') ? mesh : Folder(path) + mesh;
   std::string constraints = "dirichlet";
   if (!get_string("constraints", false, &constraints)) return false;
-  if (!ParseConstraintModel(constraints, &scene->constraints)) return bad("constraints", "\"dirichlet\" or \"point_pairs\"");
+  if (!ParseConstraintModel(constraints, &scene->constraints))
+    return bad("constraints", "\"dirichlet\" or \"point_pairs\"");
   if (json.contains("loads")) {
     if (!json["loads"].is_array()) return bad("loads", "an array of load names");
     scene->loads.clear();

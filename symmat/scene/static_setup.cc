@@ -31,8 +31,8 @@ bool CheckFixedRegionsSymmetric(const TetMesh& mesh, const SymmetryGroup& group,
       if (!inside) {
         std::ostringstream msg;
         msg << "the fixed regions '" << FixedRegionsToString(regions)
-            << "' are not symmetric under " << group.Name() << ": fixed node " << n
-            << " maps to (" << y.transpose() << "), outside every region";
+            << "' are not symmetric under " << group.Name() << ": fixed node " << n << " maps to ("
+            << y.transpose() << "), outside every region";
         *error = msg.str();
         return false;
       }
@@ -86,15 +86,16 @@ bool CheckSupportsHoldRigidMotions(const TetMesh& mesh, const std::vector<bool>&
     if (p.num_fixed > 1) {
       const Eigen::Vector3d mean = p.sum / p.num_fixed;
       const Eigen::Matrix3d covariance = p.moment / p.num_fixed - mean * mean.transpose();
-      const Eigen::Vector3d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+      const Eigen::Vector3d lambda =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
       spread = std::sqrt(std::max(lambda[1], 0.0));
     }
     if (spread > 1e-9 * diagonal) continue;
     std::ostringstream msg;
     msg << "the fixed nodes leave the stiffness K singular: ";
     if (num_pieces > 1) {
-      msg << "the piece of the mesh (" << num_pieces << " disconnected pieces) with node " << root << " and "
-          << p.num_tets << " tets has ";
+      msg << "the piece of the mesh (" << num_pieces << " disconnected pieces) with node " << root
+          << " and " << p.num_tets << " tets has ";
     }
     if (p.num_fixed == 0) {
       msg << (num_pieces > 1 ? "no fixed node, so it can move freely" : "no fixed node");
@@ -118,11 +119,12 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
                                                  std::string* error, ConstraintModel constraints) {
   const double diagonal = BoundingBoxDiagonal(mesh);
   if (!ValidateSymmetryGroup(group, diagonal, error)) return nullptr;
-  if (!(material.youngs_modulus > 0) || !(material.poisson_ratio > -1 && material.poisson_ratio < 0.5) ||
-      !(material.density > 0)) {
+  if (!(material.youngs_modulus > 0) ||
+      !(material.poisson_ratio > -1 && material.poisson_ratio < 0.5) || !(material.density > 0)) {
     std::ostringstream msg;
     msg << "material: need youngs_modulus > 0, -1 < poisson_ratio < 0.5 and density > 0; got E = "
-        << material.youngs_modulus << ", nu = " << material.poisson_ratio << ", density = " << material.density;
+        << material.youngs_modulus << ", nu = " << material.poisson_ratio
+        << ", density = " << material.density;
     *error = msg.str();
     return nullptr;
   }
@@ -130,13 +132,15 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   setup->material_ = material;
   setup->boundary_ = ExtractBoundarySurface(mesh);
   if (!SelectFixedNodes(mesh, fixed_regions, &setup->node_is_fixed_, error)) return nullptr;
-  if (!CheckFixedRegionsSymmetric(mesh, group, fixed_regions, setup->node_is_fixed_, error)) return nullptr;
+  if (!CheckFixedRegionsSymmetric(mesh, group, fixed_regions, setup->node_is_fixed_, error))
+    return nullptr;
   if (!CheckSupportsHoldRigidMotions(mesh, setup->node_is_fixed_, diagonal, error)) return nullptr;
   setup->locator_ = std::make_unique<PointLocator>(mesh, setup->boundary_.F);
   setup->constraints_ = constraints;
   if (constraints == ConstraintModel::kPointPairs) {
     // The region's nodes (which hold every rigid motion, checked above) and their images.
-    setup->constraint_points_ = SymmetricPointConstraints(mesh, group, setup->node_is_fixed_, *setup->locator_);
+    setup->constraint_points_ =
+        SymmetricPointConstraints(mesh, group, setup->node_is_fixed_, *setup->locator_);
     setup->node_is_fixed_.assign(mesh.num_nodes(), false);
   }
 
@@ -151,16 +155,18 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   setup->boundary_symmetry_defect_ = defect / diagonal;
   if (setup->boundary_symmetry_defect_ > 0.05) {
     std::ostringstream msg;
-    msg << "the mesh is far from symmetric under " << group.Name() << ": a boundary node's image lies "
-        << defect << " outside the mesh (" << 100 * setup->boundary_symmetry_defect_
+    msg << "the mesh is far from symmetric under " << group.Name()
+        << ": a boundary node's image lies " << defect << " outside the mesh ("
+        << 100 * setup->boundary_symmetry_defect_
         << "% of the bounding-box diagonal; the limit is 5%). Check the symmetry's point and axis";
     *error = msg.str();
     return nullptr;
   }
   if (setup->boundary_symmetry_defect_ > 0.005 && warnings != nullptr) {
     std::ostringstream msg;
-    msg << "the mesh boundary is not quite symmetric under " << group.Name() << ": images of boundary nodes lie up to "
-        << 100 * setup->boundary_symmetry_defect_ << "% of the bounding-box diagonal outside the mesh";
+    msg << "the mesh boundary is not quite symmetric under " << group.Name()
+        << ": images of boundary nodes lie up to " << 100 * setup->boundary_symmetry_defect_
+        << "% of the bounding-box diagonal outside the mesh";
     warnings->push_back(msg.str());
   }
 
@@ -194,15 +200,18 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   setup->tet_volumes_ = TetVolumes(mesh);
   AsymmetryOperatorOptions options;
   options.samples = SampleSet::kBoundaryNodes;
-  setup->boundary_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  setup->boundary_operator_ =
+      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   options.restrict_to_domain = false;
   setup->all_boundary_operator_ =
       BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   options.samples = SampleSet::kAllNodes;
   options.restrict_to_domain = true;
-  setup->volume_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  setup->volume_operator_ =
+      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   options.restrict_to_domain = false;
-  setup->node_operator_ = BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  setup->node_operator_ =
+      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
   return setup;
 }
 

@@ -56,11 +56,11 @@ class StaticSetup {
   // constraints: kPointPairs leaves every node free and adds the penalty springs of
   // SymmetricPointConstraints (point_constraints.h) to K(s), with kappa = kPenaltyFactor times
   // the mean diagonal of K(1).
-  static std::unique_ptr<StaticSetup> Create(const TetMesh& mesh, const SymmetryGroup& group,
-                                             const std::vector<FixedRegion>& fixed_regions,
-                                             const MaterialParameters& material,
-                                             std::vector<std::string>* warnings, std::string* error,
-                                             ConstraintModel constraints = ConstraintModel::kDirichlet);
+  static std::unique_ptr<StaticSetup> Create(
+      const TetMesh& mesh, const SymmetryGroup& group,
+      const std::vector<FixedRegion>& fixed_regions, const MaterialParameters& material,
+      std::vector<std::string>* warnings, std::string* error,
+      ConstraintModel constraints = ConstraintModel::kDirichlet);
   static constexpr double kPenaltyFactor = 1e4;
 
   // Static displacements for the loads (3 #V by L nodal forces) with stiffness scales s (#T):

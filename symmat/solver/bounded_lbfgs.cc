@@ -54,7 +54,8 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
                                 ? Eigen::VectorXd(options.preconditioner.cwiseSqrt())
                                 : Eigen::VectorXd::Ones(n);
   // Work in y = d .* x.
-  Eigen::VectorXd y = x->cwiseProduct(d).cwiseMax(lower.cwiseProduct(d)).cwiseMin(upper.cwiseProduct(d));
+  Eigen::VectorXd y =
+      x->cwiseProduct(d).cwiseMax(lower.cwiseProduct(d)).cwiseMin(upper.cwiseProduct(d));
   const Eigen::VectorXd ly = lower.cwiseProduct(d), uy = upper.cwiseProduct(d);
   const std::vector<int> nbd(n, 2);  // both bounds on every variable
   const int m = options.memory, iprint = -1;
@@ -75,7 +76,8 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
     summary.message = message;
     summary.final_objective = best_f;
     *x = best_x;
-    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return summary;
   };
 
@@ -111,19 +113,24 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
       }
       int active = 0;
       const double pg = ProjectedGradientNorm(xs, gx, lower, upper, &active);
-      const double df = std::abs(previous_f - fy) / std::max({std::abs(fy), std::abs(previous_f), 1.0});
+      const double df =
+          std::abs(previous_f - fy) / std::max({std::abs(fy), std::abs(previous_f), 1.0});
       const double dx = (xs - previous_x).lpNorm<Eigen::Infinity>();
       previous_f = fy;
       previous_x = xs;
       if (options.callback && !options.callback(summary.iterations, fy, pg, active)) {
         return finish(true, "stopped by the callback");
       }
-      if (df <= options.function_tolerance) return finish(true, "converged: objective change below tolerance");
+      if (df <= options.function_tolerance)
+        return finish(true, "converged: objective change below tolerance");
       if (dx <= options.step_tolerance) return finish(true, "converged: step below tolerance");
-      if (pg <= options.gradient_tolerance) return finish(true, "converged: projected gradient below tolerance");
-      if (summary.iterations >= options.max_iterations) return finish(true, "reached the iteration limit");
+      if (pg <= options.gradient_tolerance)
+        return finish(true, "converged: projected gradient below tolerance");
+      if (summary.iterations >= options.max_iterations)
+        return finish(true, "reached the iteration limit");
       if (options.max_seconds > 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= options.max_seconds) {
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+              options.max_seconds) {
         return finish(true, "reached the time limit");
       }
       continue;

@@ -32,12 +32,13 @@ struct BoundedLbfgsOptions {
   Eigen::VectorXd preconditioner;
   // Called after every iteration; return false to stop.
   std::function<bool(int iteration, double objective, double projected_gradient_norm,
-                     int num_active_bounds)> callback;
+                     int num_active_bounds)>
+      callback;
 };
 
 struct SolverSummary {
-  bool success = false;        // converged or ran to max_iterations without a failure
-  std::string message;         // why it stopped
+  bool success = false;  // converged or ran to max_iterations without a failure
+  std::string message;   // why it stopped
   int iterations = 0;
   int evaluations = 0;
   double initial_objective = 0;

@@ -1,7 +1,7 @@
 #include "symmat/solver/compress_training_forces.h"
 
-#include <Eigen/Eigenvalues>
 #include <glog/logging.h>
+#include <Eigen/Eigenvalues>
 
 namespace symmat {
 

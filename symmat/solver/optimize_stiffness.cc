@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
-#include <sstream>
 
 #include <ceres/ceres.h>
 
@@ -30,8 +30,8 @@ Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, co
 }
 
 bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
-                    const StiffnessOptimizationOptions& options, StiffnessOptimizationResult* result,
-                    std::string* error) {
+                    const StiffnessOptimizationOptions& options,
+                    StiffnessOptimizationResult* result, std::string* error) {
   std::unique_ptr<AsymmetryResidual> residual =
       AsymmetryResidual::Create(energy, options.max_jacobian_entries, error);
   if (!residual) return false;
@@ -45,7 +45,8 @@ bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
   problem.AddResidualBlock(residual.get(), nullptr, blocks);
   std::vector<std::unique_ptr<RegularizerResidual>> reg_terms;
   for (int e = 0; e < num_tets; ++e) {
-    reg_terms.push_back(std::make_unique<RegularizerResidual>(options.weight_reg, regularizer.relative_volume(e)));
+    reg_terms.push_back(
+        std::make_unique<RegularizerResidual>(options.weight_reg, regularizer.relative_volume(e)));
     problem.AddResidualBlock(reg_terms.back().get(), nullptr, &s[e]);
     problem.SetParameterLowerBound(&s[e], 0, options.s_min);
     problem.SetParameterUpperBound(&s[e], 0, options.s_max);
@@ -88,7 +89,8 @@ Eigen::VectorXd SampleMagnitudes(const AsymmetryOperator& op, const Eigen::Matri
   Eigen::VectorXd magnitude = Eigen::VectorXd::Zero(U.cols());
   for (int i = 0; i < U.cols(); ++i)
     for (size_t k = 0; k < op.sample_nodes.size(); ++k) {
-      magnitude[i] += op.sample_weights[k] * U.col(i).segment<3>(3 * op.sample_nodes[k]).squaredNorm();
+      magnitude[i] +=
+          op.sample_weights[k] * U.col(i).segment<3>(3 * op.sample_nodes[k]).squaredNorm();
     }
   return magnitude;
 }
@@ -127,16 +129,20 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
   training->F.resize(setup.dofs().num_free(), total);
   training->weights.resize(total);
   int column = 0;
-  for (const TrainingGroup& g : groups) training->F.middleCols(column, g.F.cols()) = g.F, column += g.F.cols();
+  for (const TrainingGroup& g : groups)
+    training->F.middleCols(column, g.F.cols()) = g.F, column += g.F.cols();
   Eigen::MatrixXd U;
-  if (!setup.Solve(Eigen::VectorXd::Ones(setup.mesh().num_tets()), ExpandRows(setup.dofs(), training->F), &U, error)) {
+  if (!setup.Solve(Eigen::VectorXd::Ones(setup.mesh().num_tets()),
+                   ExpandRows(setup.dofs(), training->F), &U, error)) {
     return false;
   }
   const Eigen::VectorXd asymmetry = Asymmetries(op, U), magnitude = SampleMagnitudes(op, U);
   column = 0;
   for (const TrainingGroup& g : groups) {
     const int n = static_cast<int>(g.F.cols());
-    Eigen::VectorXd w = g.weights.size() == n ? g.weights : Eigen::VectorXd(magnitude.segment(column, n).cwiseInverse());
+    Eigen::VectorXd w = g.weights.size() == n
+                            ? g.weights
+                            : Eigen::VectorXd(magnitude.segment(column, n).cwiseInverse());
     const double group_asymmetry = asymmetry.segment(column, n).dot(w);
     if (!(group_asymmetry > 0)) {
       *error = "the " + g.name + " training forces give no asymmetry at s = 1";
@@ -145,7 +151,8 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
     training->weights.segment(column, n) = w * (g.share / group_asymmetry);
     column += n;
   }
-  *responses = op.row_weights.cwiseSqrt().asDiagonal() * (op.S * U) * training->weights.cwiseSqrt().asDiagonal();
+  *responses = op.row_weights.cwiseSqrt().asDiagonal() * (op.S * U) *
+               training->weights.cwiseSqrt().asDiagonal();
   return true;
 }
 
@@ -155,7 +162,8 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
                        StiffnessOptimizationResult* result, std::string* error) {
   if (!(options.s_min > 0) || !(options.s_min <= options.s_max) || !(options.s_max >= 1.0)) {
     std::ostringstream msg;
-    msg << "bounds: need 0 < s_min <= s_max and s_max >= 1 (the start s = 1 must be feasible); got s_min = "
+    msg << "bounds: need 0 < s_min <= s_max and s_max >= 1 (the start s = 1 must be feasible); got "
+           "s_min = "
         << options.s_min << ", s_max = " << options.s_max;
     *error = msg.str();
     return false;
@@ -194,19 +202,23 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     std::vector<std::string> names;
     for (int j = 1; j <= options.num_probe_loads; ++j) names.push_back("bump:" + std::to_string(j));
     Eigen::MatrixXd probes;
-    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(), &probes, error)) return false;
-    groups.push_back({"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
+    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(), &probes,
+                              error))
+      return false;
+    groups.push_back(
+        {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
   }
   if (options.known_loads.cols() > 0) {
-    groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(), options.known_share});
+    groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(),
+                      options.known_share});
   }
   Eigen::MatrixXd responses;
   if (!CombineTrainingGroups(setup, op, groups, &result->training, &responses, error)) return false;
   result->compression = ForceCompression{static_cast<int>(result->training.F.cols()),
                                          static_cast<int>(result->training.F.cols()), 1.0};
   if (options.force_compression > 0) {
-    result->compression = CompressTrainingForces(responses, options.force_compression, &result->training.F,
-                                                 &result->training.weights);
+    result->compression = CompressTrainingForces(responses, options.force_compression,
+                                                 &result->training.F, &result->training.weights);
   }
   result->training.eigenvalues = modes.eigenvalues;
   result->training.max_kernel_residual = modes.max_kernel_residual;
@@ -218,7 +230,8 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
                          result->training.F, result->training.weights);
   if (!options.guard_loads.empty()) {
     Eigen::MatrixXd guards;
-    if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(), setup.nodal_volumes(), &guards, error)) {
+    if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(),
+                              setup.nodal_volumes(), &guards, error)) {
       *error = "guard loads: " + *error;
       return false;
     }
@@ -240,7 +253,9 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
     if (options.precondition) {
       Eigen::VectorXd diagonal;
-      if (!energy.GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal, error)) return false;
+      if (!energy.GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal,
+                                      error))
+        return false;
       // Never let the preconditioner go below the regularizer's curvature, so an element the
       // asymmetry does not see keeps a sensible scale.
       lbfgs.preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
@@ -250,7 +265,8 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
       // Every iteration up to 10, then every 10th.
       lbfgs.callback = [opt_start](int iteration, double objective, double pg, int active) {
         if (iteration > 10 && iteration % 10 != 0) return true;
-        std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
+        std::fprintf(stderr,
+                     "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
                      iteration, objective, pg, active, SecondsSince(opt_start));
         return true;
       };

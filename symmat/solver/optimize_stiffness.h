@@ -20,9 +20,9 @@
 #include <Eigen/Core>
 
 #include "symmat/energy/training_forces.h"
-#include "symmat/solver/compress_training_forces.h"
 #include "symmat/scene/static_setup.h"
 #include "symmat/solver/bounded_lbfgs.h"
+#include "symmat/solver/compress_training_forces.h"
 
 namespace symmat {
 
@@ -55,7 +55,7 @@ struct StiffnessOptimizationOptions {
   // Wall-clock budget of the optimization (not the training) in seconds; 0: none. L-BFGS-B
   // stops after the iteration that reaches it; the trust region checks it per iteration too.
   double max_seconds = 0;
-  double tolerance = 1e-7;  // on the objective change, the step and the projected gradient
+  double tolerance = 1e-7;   // on the objective change, the step and the projected gradient
   int lbfgs_memory = 10;     // L-BFGS correction pairs
   bool precondition = true;  // L-BFGS-B: Gauss-Newton diagonal preconditioner (Appendix B)
   int preconditioner_probes = 16;

@@ -9,7 +9,8 @@ AsymmetryMetrics MeasureAsymmetry(const AsymmetryOperator& op, const Eigen::Vect
                                   int num_histogram_bins) {
   AsymmetryMetrics m;
   const Eigen::VectorXd Su = op.S * u;
-  for (int n = 0; 3 * n < u.size(); ++n) m.max_displacement = std::max(m.max_displacement, u.segment<3>(3 * n).norm());
+  for (int n = 0; 3 * n < u.size(); ++n)
+    m.max_displacement = std::max(m.max_displacement, u.segment<3>(3 * n).norm());
   m.asymmetry = (op.row_weights.array() * Su.array().square()).sum();
   for (size_t i = 0; i < op.sample_nodes.size(); ++i) {
     m.magnitude += op.sample_weights[i] * u.segment<3>(3 * op.sample_nodes[i]).squaredNorm();
@@ -28,7 +29,8 @@ AsymmetryMetrics MeasureAsymmetry(const AsymmetryOperator& op, const Eigen::Vect
   m.histogram.assign(num_histogram_bins, 0);
   m.histogram_max = m.max_rel > 0 ? m.max_rel : 1.0;
   for (double e : eps) {
-    const int bin = std::min(num_histogram_bins - 1, static_cast<int>(e / m.histogram_max * num_histogram_bins));
+    const int bin = std::min(num_histogram_bins - 1,
+                             static_cast<int>(e / m.histogram_max * num_histogram_bins));
     ++m.histogram[bin];
   }
   return m;
@@ -38,7 +40,8 @@ Eigen::VectorXd NodalDeviation(const AsymmetryOperator& op, const Eigen::VectorX
   Eigen::VectorXd deviation = Eigen::VectorXd::Zero(u.size() / 3);
   const Eigen::VectorXd Su = op.S * u;
   for (int b = 0; b < op.num_blocks(); ++b) {
-    deviation[op.block_node[b]] = std::max(deviation[op.block_node[b]], Su.segment<3>(3 * b).norm());
+    deviation[op.block_node[b]] =
+        std::max(deviation[op.block_node[b]], Su.segment<3>(3 * b).norm());
   }
   return deviation;
 }

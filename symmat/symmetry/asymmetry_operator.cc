@@ -25,7 +25,8 @@ AsymmetryOperator BuildAsymmetryOperator(const TetMesh& mesh,
   std::vector<double> weights;
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     if (measure[n] <= 0) continue;  // interior node for boundary samples, or unreferenced node
-    const int multiplicity = options.restrict_to_domain ? domain.Multiplicity(mesh.V.row(n).transpose()) : 1;
+    const int multiplicity =
+        options.restrict_to_domain ? domain.Multiplicity(mesh.V.row(n).transpose()) : 1;
     if (multiplicity == 0) continue;
     op.sample_nodes.push_back(n);
     weights.push_back(measure[n] / multiplicity);
@@ -55,7 +56,8 @@ AsymmetryOperator BuildAsymmetryOperator(const TetMesh& mesh,
         }
         const int num_nodes = at.inside ? 4 : 3;
         for (int j = 0; j < num_nodes; ++j) {
-          for (int r = 0; r < 3; ++r) entries.emplace_back(row + r, 3 * at.nodes[j] + r, -at.weights[j]);
+          for (int r = 0; r < 3; ++r)
+            entries.emplace_back(row + r, 3 * at.nodes[j] + r, -at.weights[j]);
         }
       }
       op.block_node.push_back(n);

@@ -48,8 +48,8 @@ struct AsymmetryOperator {
   std::vector<int> sample_nodes;
   Eigen::VectorXd sample_weights;
   int num_group_elements = 0;
-  int num_fixed_point_blocks = 0;  // blocks of samples fixed by their element
-  int num_outside_images = 0;      // images that fell outside the mesh
+  int num_fixed_point_blocks = 0;   // blocks of samples fixed by their element
+  int num_outside_images = 0;       // images that fell outside the mesh
   double max_outside_distance = 0;  // the farthest of those from the mesh
 
   int num_blocks() const { return static_cast<int>(block_node.size()); }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include <Eigen/Geometry>
 #include <glog/logging.h>
+#include <Eigen/Geometry>
 
 namespace symmat {
 namespace {
@@ -52,9 +52,7 @@ std::vector<Isometry> Reflection::NonIdentityElements() const {
   return {MirrorIsometry(point_, normal_)};
 }
 
-std::string Reflection::Name() const {
-  return "reflection:" + Vec(point_) + ":" + Vec(normal_);
-}
+std::string Reflection::Name() const { return "reflection:" + Vec(point_) + ":" + Vec(normal_); }
 
 CyclicRotation::CyclicRotation(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, int n)
     : point_(point), axis_(Unit(axis)), n_(n) {
@@ -63,7 +61,8 @@ CyclicRotation::CyclicRotation(const Eigen::Vector3d& point, const Eigen::Vector
 
 std::vector<Isometry> CyclicRotation::NonIdentityElements() const {
   std::vector<Isometry> elements;
-  for (int k = 1; k < n_; ++k) elements.push_back(RotationIsometry(point_, axis_, 2 * M_PI * k / n_));
+  for (int k = 1; k < n_; ++k)
+    elements.push_back(RotationIsometry(point_, axis_, 2 * M_PI * k / n_));
   return elements;
 }
 
@@ -80,7 +79,8 @@ Dihedral::Dihedral(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, in
                    const Eigen::Vector3d& mirror_normal)
     : point_(point), axis_(Unit(axis)), mirror_normal_(Unit(mirror_normal)), n_(n) {
   CHECK_GE(n, 2) << "a dihedral group needs order n >= 2";
-  CHECK_LT(std::abs(axis_.dot(mirror_normal_)), 1e-9) << "mirror normal must be perpendicular to the axis";
+  CHECK_LT(std::abs(axis_.dot(mirror_normal_)), 1e-9)
+      << "mirror normal must be perpendicular to the axis";
 }
 
 std::vector<Isometry> Dihedral::NonIdentityElements() const {

@@ -14,8 +14,10 @@ FundamentalDomain::FundamentalDomain(const SymmetryGroup& group, const Eigen::Ve
   const std::vector<Isometry> elements = group.NonIdentityElements();
   // A seed no element fixes or nearly fixes: the group's own direction if it names one, else
   // the first of a few directions in no special position that moves far enough.
-  static const double kDirections[4][3] = {
-      {0.5377, 0.8622, 0.3188}, {-0.3077, 0.4889, 0.8163}, {0.7254, -0.0631, 0.6853}, {0.1, 0.2, 0.97}};
+  static const double kDirections[4][3] = {{0.5377, 0.8622, 0.3188},
+                                           {-0.3077, 0.4889, 0.8163},
+                                           {0.7254, -0.0631, 0.6853},
+                                           {0.1, 0.2, 0.97}};
   std::vector<Eigen::Vector3d> directions;
   if (const std::optional<Eigen::Vector3d> d = group.DomainDirection()) directions.push_back(*d);
   for (const auto& d : kDirections) directions.emplace_back(d[0], d[1], d[2]);
@@ -30,7 +32,8 @@ FundamentalDomain::FundamentalDomain(const SymmetryGroup& group, const Eigen::Ve
     }
     if (gap > 0.05 * length_scale) break;
   }
-  CHECK_GT(best_gap, 1e-6 * length_scale) << "no seed point for the fundamental domain of " << group.Name();
+  CHECK_GT(best_gap, 1e-6 * length_scale)
+      << "no seed point for the fundamental domain of " << group.Name();
   for (const Isometry& g : elements) orbit_.push_back(g.Apply(orbit_[0]));
 }
 

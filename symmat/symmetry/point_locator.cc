@@ -170,7 +170,8 @@ PointLocation PointLocator::Locate(const Eigen::Vector3d& y) const {
             }
           }
         }
-    const bool covers_grid = (lo.array() == 0).all() && (hi.array() == triangle_grid_.dims.array() - 1).all();
+    const bool covers_grid =
+        (lo.array() == 0).all() && (hi.array() == triangle_grid_.dims.array() - 1).all();
     if (covers_grid || best <= ring * triangle_grid_.cell) break;
   }
   location.distance = best;

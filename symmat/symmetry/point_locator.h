@@ -49,11 +49,14 @@ class PointLocator {
     std::vector<int> start;  // CSR over cells
     std::vector<int> items;
     Eigen::Vector3i CellOf(const Eigen::Vector3d& x) const;
-    int Index(const Eigen::Vector3i& c) const { return c.x() + dims.x() * (c.y() + dims.y() * c.z()); }
+    int Index(const Eigen::Vector3i& c) const {
+      return c.x() + dims.x() * (c.y() + dims.y() * c.z());
+    }
   };
   void BuildGrid(const std::vector<Eigen::AlignedBox3d>& boxes, Grid* grid) const;
   bool TetWeights(int t, const Eigen::Vector3d& y, Eigen::Vector4d* weights) const;
-  void NearestOnTriangle(int f, const Eigen::Vector3d& y, double* distance, Eigen::Vector3d* weights) const;
+  void NearestOnTriangle(int f, const Eigen::Vector3d& y, double* distance,
+                         Eigen::Vector3d* weights) const;
 
   const TetMesh& mesh_;
   Eigen::MatrixX3i triangles_;

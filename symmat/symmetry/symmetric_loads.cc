@@ -44,7 +44,8 @@ FixedSet ComputeFixedSet(const TetMesh& mesh, const SymmetryGroup& group) {
   fs.axis = Eigen::Vector3d::Zero();
   if (fixed_dim == 1) fs.axis = svd.matrixV().col(2);
   for (int n = 0; n < mesh.num_nodes(); ++n) {
-    fs.max_distance = std::max(fs.max_distance, (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).norm());
+    fs.max_distance = std::max(
+        fs.max_distance, (fs.normal_projector * (mesh.V.row(n).transpose() - fs.centre)).norm());
   }
   return fs;
 }
@@ -72,7 +73,8 @@ Eigen::VectorXd Monomials(const Eigen::Vector3d& q, int degree) {
   std::vector<double> m = {1.0};
   if (degree >= 1) m.insert(m.end(), {q.x(), q.y(), q.z()});
   if (degree >= 2) {
-    m.insert(m.end(), {q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(), q.z() * q.x()});
+    m.insert(m.end(), {q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(),
+                       q.z() * q.x()});
   }
   if (degree >= 3) {
     for (int a = 0; a < 3; ++a)
@@ -108,8 +110,10 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
 // The unit direction along the fixed set that the bumps and bands call axial: -z projected on
 // the fixed set, or -y where -z is normal to it.
 Eigen::Vector3d AxialDirection(const FixedSet& fs) {
-  Eigen::Vector3d axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
-  if (axial.norm() < 1e-6) axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
+  Eigen::Vector3d axial =
+      (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6)
+    axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
   axial.normalize();
   return axial;
 }
@@ -118,7 +122,8 @@ Eigen::Vector3d AxialDirection(const FixedSet& fs) {
 // in the outer quarter of the distance from the fixed set). Its direction, in the frame of the
 // group's fixed set at the bump's centre, is one of: radial (away from the plane or axis), axial
 // (along the fixed set, e.g. -z) or tangential, by seed modulo 3.
-LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed, bool tip) {
+LoadDensity RandomBumpLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed,
+                           bool tip) {
   const NormalizedFrame frame = FrameOf(mesh, group);
   const FixedSet fs = ComputeFixedSet(mesh, group);
   std::mt19937_64 rng(seed);
@@ -152,7 +157,8 @@ LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k)
   Eigen::Index column = 0;
   fs.normal_projector.colwise().norm().maxCoeff(&column);
   const Eigen::Vector3d in_plane = axial.cross(fs.normal_projector.col(column)).normalized();
-  return Symmetrize(group, [fs, axial, in_plane, centre, width, direction](const Eigen::Vector3d& x) {
+  return Symmetrize(group, [fs, axial, in_plane, centre, width,
+                            direction](const Eigen::Vector3d& x) {
     const Eigen::Vector3d r = fs.normal_projector * (x - fs.centre);
     const double d = r.norm() / fs.max_distance;
     if (!(d > 0)) return Eigen::Vector3d(Eigen::Vector3d::Zero());
@@ -177,8 +183,9 @@ bool ParseSeed(const std::string& text, unsigned* seed) {
 
 }  // namespace
 
-bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh, const SymmetryGroup& group,
-                          const Eigen::VectorXd& nodal_volumes, Eigen::MatrixXd* loads, std::string* error) {
+bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
+                          const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
+                          Eigen::MatrixXd* loads, std::string* error) {
   loads->resize(3 * mesh.num_nodes(), static_cast<Eigen::Index>(names.size()));
   for (size_t j = 0; j < names.size(); ++j) {
     SymmetricLoad load;
@@ -197,14 +204,16 @@ Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
   return f;
 }
 
-double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group, const LoadDensity& density) {
+double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,
+                          const LoadDensity& density) {
   double defect = 0, largest = 0;
   const std::vector<Isometry> elements = group.NonIdentityElements();
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     const Eigen::Vector3d x = mesh.V.row(n).transpose();
     const Eigen::Vector3d b = density(x);
     largest = std::max(largest, b.norm());
-    for (const Isometry& g : elements) defect = std::max(defect, (density(g.Apply(x)) - g.T * b).norm());
+    for (const Isometry& g : elements)
+      defect = std::max(defect, (density(g.Apply(x)) - g.T * b).norm());
   }
   return largest > 0 ? defect / largest : 0.0;
 }
@@ -217,7 +226,9 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   if (name == "gravity") {
     load->density = [down](const Eigen::Vector3d&) { return down; };
   } else if (name == "down_ends") {
-    load->density = [fs, down](const Eigen::Vector3d& x) { return Eigen::Vector3d(EndsRamp(fs, x) * down); };
+    load->density = [fs, down](const Eigen::Vector3d& x) {
+      return Eigen::Vector3d(EndsRamp(fs, x) * down);
+    };
   } else if (name == "outward") {
     load->density = [fs](const Eigen::Vector3d& x) {
       const Eigen::Vector3d r = fs.normal_projector * (x - fs.centre);
@@ -265,27 +276,29 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     load->density = BandLoad(fs, group, k);
   } else {
     *error = "unknown load '" + name +
-             "'; expected gravity, down_ends, outward, spin, random:SEED, bump:SEED, tip:SEED, band:K or all";
+             "'; expected gravity, down_ends, outward, spin, random:SEED, bump:SEED, tip:SEED, "
+             "band:K or all";
     return false;
   }
   const double defect = LoadSymmetryDefect(mesh, group, load->density);
   if (defect > 1e-6) {
-    *error = "load '" + name + "' is not symmetric under " + group.Name() +
-             " (relative defect " + std::to_string(defect) + ")";
+    *error = "load '" + name + "' is not symmetric under " + group.Name() + " (relative defect " +
+             std::to_string(defect) + ")";
     return false;
   }
   return true;
 }
 
-std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const SymmetryGroup& group,
-                                                     int degree) {
+std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
+                                                      const SymmetryGroup& group, int degree) {
   const NormalizedFrame frame = FrameOf(mesh, group);
   const int num_monomials = static_cast<int>(Monomials(Eigen::Vector3d::Zero(), degree).size());
   std::vector<LoadDensity> densities;
   for (int j = 0; j < num_monomials; ++j)
     for (int c = 0; c < 3; ++c) {
       densities.push_back(Symmetrize(group, [frame, degree, j, c](const Eigen::Vector3d& x) {
-        return Eigen::Vector3d(Eigen::Vector3d::Unit(c) * Monomials((x - frame.centre) / frame.scale, degree)[j]);
+        return Eigen::Vector3d(Eigen::Vector3d::Unit(c) *
+                               Monomials((x - frame.centre) / frame.scale, degree)[j]);
       }));
     }
   return densities;
@@ -297,7 +310,8 @@ std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup&
   for (unsigned k = 0; k < 9; ++k) {
     const LoadDensity density = BandLoad(fs, group, k);
     double largest = 0;
-    for (int n = 0; n < mesh.num_nodes(); ++n) largest = std::max(largest, density(mesh.V.row(n).transpose()).norm());
+    for (int n = 0; n < mesh.num_nodes(); ++n)
+      largest = std::max(largest, density(mesh.V.row(n).transpose()).norm());
     if (largest > 1e-6) names.push_back("band:" + std::to_string(k));
   }
   return names;

@@ -54,8 +54,8 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
 // The symmetrizations of e_c m(q) for every component c and every monomial m of degree <= degree
 // (0..3) in the normalized coordinates q = (x - centre) / (half the bounding-box diagonal). Some
 // vanish or repeat under the group; callers orthogonalize.
-std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh, const SymmetryGroup& group,
-                                                     int degree);
+std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
+                                                      const SymmetryGroup& group, int degree);
 
 // Nodal forces f_n = b(x_n) V_n (3 #V, node-major). nodal_volumes: NodalVolumes(mesh).
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
@@ -63,11 +63,13 @@ Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
 
 // The nodal forces of named loads, one column each (3 #V by names.size()): MakeSymmetricLoad then
 // DiscretizeLoad. False with the message of the first name that fails.
-bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh, const SymmetryGroup& group,
-                          const Eigen::VectorXd& nodal_volumes, Eigen::MatrixXd* loads, std::string* error);
+bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
+                          const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
+                          Eigen::MatrixXd* loads, std::string* error);
 
 // Largest |b(g x) - T b(x)| over the mesh nodes relative to the largest |b|.
-double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group, const LoadDensity& density);
+double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,
+                          const LoadDensity& density);
 
 }  // namespace symmat
 

@@ -33,7 +33,7 @@ const std::string kQuick =
     " --num_forces=4 --num_probe_loads=0 --num_held_out=0 --max_iterations=2 --progress=false";
 
 struct RunResult {
-  int exit_code = -1;    // the program's exit status, -1 if it did not exit normally
+  int exit_code = -1;     // the program's exit status, -1 if it did not exit normally
   bool signaled = false;  // killed by a signal (a crash, an abort)
   std::string output;     // stdout and stderr
 };
@@ -98,8 +98,10 @@ std::string BoxMedit(int nx = 4) {
   s << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << 4 * px << "\n";
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < px; ++i) s << -1.0 + 2.0 * i / nx << " " << -0.25 + 0.5 * j << " " << -0.25 + 0.5 * k << " 0\n";
-  static const int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+      for (int i = 0; i < px; ++i)
+        s << -1.0 + 2.0 * i / nx << " " << -0.25 + 0.5 * j << " " << -0.25 + 0.5 * k << " 0\n";
+  static const int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                          {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   s << "Tetrahedra\n" << 6 * nx << "\n";
   for (int i = 0; i < nx; ++i)
     for (const auto& perm : kPermutations) {
@@ -131,20 +133,25 @@ class CliTest : public ::testing::Test {
     dir_ = pattern;
   }
   void TearDown() override {
-    if (!dir_.empty() && std::system(("rm -rf " + Quote(dir_)).c_str()) != 0) ADD_FAILURE() << "rm " << dir_;
+    if (!dir_.empty() && std::system(("rm -rf " + Quote(dir_)).c_str()) != 0)
+      ADD_FAILURE() << "rm " << dir_;
   }
 
   std::string Path(const std::string& name) const { return dir_ + "/" + name; }
   // The output flags of every failing case: both point into the test's folder.
-  std::string Outputs() const { return " --output=" + Quote(Path("out.vtu")) + " --report=" + Quote(Path("out.json")); }
+  std::string Outputs() const {
+    return " --output=" + Quote(Path("out.vtu")) + " --report=" + Quote(Path("out.json"));
+  }
   std::string BoxScene(const std::string& mesh_file) const {
-    return "--mesh=" + Quote(Path(mesh_file)) + " --symmetry=reflection:0,0,0:1,0,0 --fix=slab:0,0,0:1,0,0:0.3";
+    return "--mesh=" + Quote(Path(mesh_file)) +
+           " --symmetry=reflection:0,0,0:1,0,0 --fix=slab:0,0,0:1,0,0:0.3";
   }
   std::string Cuboid() const { return "--scene=" + Quote(kScenes + "/cuboid_1k.json"); }
 
   // Runs `binary args` + the output flags, expects a clean failure whose output contains every
   // one of `expected`, and that the folder holds exactly what it held before.
-  void ExpectFailure(const std::string& binary, const std::string& args, const std::vector<std::string>& expected) {
+  void ExpectFailure(const std::string& binary, const std::string& args,
+                     const std::vector<std::string>& expected) {
     const std::set<std::string> before = ListDirectory(dir_);
     const RunResult r = RunProgram(binary, args + Outputs());
     SCOPED_TRACE(binary.substr(binary.rfind('/') + 1) + " " + args);
@@ -154,7 +161,8 @@ class CliTest : public ::testing::Test {
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     EXPECT_NE(lower.find("error"), std::string::npos) << r.output;
     for (const std::string& text : expected) {
-      EXPECT_NE(r.output.find(text), std::string::npos) << "message lacks '" << text << "':\n" << r.output;
+      EXPECT_NE(r.output.find(text), std::string::npos) << "message lacks '" << text << "':\n"
+                                                        << r.output;
     }
     EXPECT_EQ(ListDirectory(dir_), before) << "files were left behind:\n" << r.output;
   }
@@ -168,7 +176,8 @@ TEST_F(CliTest, TheGoodBoxSceneRunsAndLeavesOnlyItsOutputs) {
   WriteFile(Path("box.mesh"), BoxMedit());
   const RunResult r = RunProgram(kEval, BoxScene("box.mesh") + " --load=all" + Outputs());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(ListDirectory(dir_), (std::set<std::string>{"box.mesh", "out.json", "out.vtu"})) << r.output;
+  EXPECT_EQ(ListDirectory(dir_), (std::set<std::string>{"box.mesh", "out.json", "out.vtu"}))
+      << r.output;
 }
 
 // --- Broken mesh files. ------------------------------------------------------------------------
@@ -222,7 +231,8 @@ TEST_F(CliTest, AnIndexOutOfRangeIsRejectedNamingTheFileAndLine) {
   WriteFile(Path("range.mesh"), bad);
   int line = 1;
   for (size_t i = 0; i < at; ++i) line += good[i] == '\n';
-  ExpectFailure(kEval, BoxScene("range.mesh"), {"--mesh", "range.mesh:" + std::to_string(line) + ":", "999"});
+  ExpectFailure(kEval, BoxScene("range.mesh"),
+                {"--mesh", "range.mesh:" + std::to_string(line) + ":", "999"});
 }
 
 TEST_F(CliTest, AnEmptyMeshIsRejectedNamingTheFile) {
@@ -251,9 +261,12 @@ TEST_F(CliTest, AMissingMeshFileIsRejectedNamingIt) {
 // --- Bad symmetry, supports and scene files. ----------------------------------------------------
 
 TEST_F(CliTest, AZeroNormalOrAxisAndAnOrderBelowTwoAreRejectedNamingTheFlag) {
-  ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0,0,0:0,0,0", {"--symmetry", "reflection:0,0,0:0,0,0"});
-  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:0,0,0:4", {"--symmetry", "cyclic:0,0,0:0,0,0:4"});
-  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:1,0,0:1", {"--symmetry", "cyclic:0,0,0:1,0,0:1"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0,0,0:0,0,0",
+                {"--symmetry", "reflection:0,0,0:0,0,0"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:0,0,0:4",
+                {"--symmetry", "cyclic:0,0,0:0,0,0:4"});
+  ExpectFailure(kEval, Cuboid() + " --symmetry=cyclic:0,0,0:1,0,0:1",
+                {"--symmetry", "cyclic:0,0,0:1,0,0:1"});
   ExpectFailure(kEval, Cuboid() + " --symmetry=mirror:0,0,0:1,0,0", {"--symmetry", "mirror"});
 }
 
@@ -267,22 +280,28 @@ TEST_F(CliTest, AFixedRegionThatCatchesNoNodeOrIsNotSymmetricIsRejected) {
 TEST_F(CliTest, FixedNodesThatLeaveARotationFreeAreRejectedAsASingularStiffness) {
   // The box's plane x = 0 holds 4 nodes; this box catches the two with z = 0.25, on one line.
   WriteFile(Path("box.mesh"), BoxMedit());
-  ExpectFailure(kEval, "--mesh=" + Quote(Path("box.mesh")) +
-                           " --symmetry=reflection:0,0,0:1,0,0 --fix=box:-0.01,-0.3,0.2,0.01,0.3,0.3",
+  ExpectFailure(kEval,
+                "--mesh=" + Quote(Path("box.mesh")) +
+                    " --symmetry=reflection:0,0,0:1,0,0 --fix=box:-0.01,-0.3,0.2,0.01,0.3,0.3",
                 {"singular", "one line"});
 }
 
 TEST_F(CliTest, AMeshFarFromSymmetricUnderTheGivenGroupIsRejected) {
-  ExpectFailure(kEval, Cuboid() + " --symmetry=reflection:0.5,0,0:1,0,0 --fix=slab:0.5,0,0:1,0,0:0.3",
+  ExpectFailure(kEval,
+                Cuboid() + " --symmetry=reflection:0.5,0,0:1,0,0 --fix=slab:0.5,0,0:1,0,0:0.3",
                 {"far from symmetric"});
   // The cuboid's cross-section in x, y is 4 x 1: not 4-fold symmetric about z.
-  ExpectFailure(kOptimize, Cuboid() + " --symmetry=cyclic:0,0,0:0,0,1:4 --fix=cylinder:0,0,0:0,0,1:0.3" + kQuick,
-                {"far from symmetric"});
+  ExpectFailure(
+      kOptimize,
+      Cuboid() + " --symmetry=cyclic:0,0,0:0,0,1:4 --fix=cylinder:0,0,0:0,0,1:0.3" + kQuick,
+      {"far from symmetric"});
 }
 
 TEST_F(CliTest, ASceneFileWithATypoKeyIsRejectedNamingTheKeyAndTheFile) {
-  WriteFile(Path("typo.json"), "{\"mesh\": \"" + kScenes + "/cuboid_1k.msh\", \"symetry\": \"reflection:0,0,0:1,0,0\", "
-                               "\"symmetry\": \"reflection:0,0,0:1,0,0\", \"fix\": \"slab:0,0,0:1,0,0:0.3\"}");
+  WriteFile(Path("typo.json"),
+            "{\"mesh\": \"" + kScenes +
+                "/cuboid_1k.msh\", \"symetry\": \"reflection:0,0,0:1,0,0\", "
+                "\"symmetry\": \"reflection:0,0,0:1,0,0\", \"fix\": \"slab:0,0,0:1,0,0:0.3\"}");
   ExpectFailure(kEval, "--scene=" + Quote(Path("typo.json")), {"--scene", "typo.json", "symetry"});
   WriteFile(Path("broken.json"), "{\"mesh\": \"cuboid_1k.msh\",");
   ExpectFailure(kEval, "--scene=" + Quote(Path("broken.json")), {"--scene", "broken.json"});
@@ -304,15 +323,18 @@ TEST_F(CliTest, AnUnexpectedPositionalArgumentIsRejected) {
 TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kEval, Cuboid() + " --frobnicate=1", {"frobnicate"});
   ExpectFailure(kOptimize, Cuboid() + " --solver=newton" + kQuick, {"--solver", "newton"});
-  ExpectFailure(kOptimize, Cuboid() + " --samples=everywhere" + kQuick, {"--samples", "everywhere"});
+  ExpectFailure(kOptimize, Cuboid() + " --samples=everywhere" + kQuick,
+                {"--samples", "everywhere"});
   ExpectFailure(kEval, Cuboid() + " --load=no_such_load", {"--load", "no_such_load"});
   ExpectFailure(kEval, Cuboid() + " --vtu_encoding=zip", {"--vtu_encoding", "zip"});
   ExpectFailure(kOptimize, Cuboid() + " --vtu_encoding=zip" + kQuick, {"--vtu_encoding", "zip"});
   ExpectFailure(kEval, Cuboid() + " --blas_threads=0", {"--blas_threads"});
   ExpectFailure(kOptimize, Cuboid() + " --time_limit=-1" + kQuick, {"--time_limit"});
-  ExpectFailure(kOptimize, Cuboid() + " --mass_samples=surface" + kQuick, {"--mass_samples", "surface"});
+  ExpectFailure(kOptimize, Cuboid() + " --mass_samples=surface" + kQuick,
+                {"--mass_samples", "surface"});
   ExpectFailure(kEval, Cuboid() + " --constraints=glue", {"--constraints", "glue"});
-  ExpectFailure(kOptimize, Cuboid() + " --mass_safeguard_steps=0" + kQuick, {"--mass_safeguard_steps"});
+  ExpectFailure(kOptimize, Cuboid() + " --mass_safeguard_steps=0" + kQuick,
+                {"--mass_safeguard_steps"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_weight=-1" + kQuick, {"--guard_weight"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=outward --solver=trust_region" + kQuick,
@@ -327,8 +349,10 @@ TEST_F(CliTest, ASymmetryFlagLeavesOutTheSceneLoadsItDoesNotKeepSymmetric) {
   EXPECT_NE(run.output.find("scene load 'spin' left out"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("down_ends"), std::string::npos) << run.output;
   // Named explicitly, a load that is not symmetric is still an error.
-  ExpectFailure(kEval, "--scene=" + Quote(kScenes + "/cross_2k.json") +
-                           " --symmetry=dihedral:0,0,0:0,0,1:4:1,0,0 --load=spin", {"--load", "spin"});
+  ExpectFailure(kEval,
+                "--scene=" + Quote(kScenes + "/cross_2k.json") +
+                    " --symmetry=dihedral:0,0,0:0,0,1:4:1,0,0 --load=spin",
+                {"--load", "spin"});
 }
 
 TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
@@ -338,9 +362,12 @@ TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
 }
 
 TEST_F(CliTest, MoreTrainingForcesThanTheKernelAllowsAreRejected) {
-  ExpectFailure(kOptimize, Cuboid() + " --num_forces=1000000 --num_probe_loads=0 --num_held_out=0 --progress=false",
-                {"training forces"});
-  ExpectFailure(kOptimize, Cuboid() + " --num_forces=0 --num_probe_loads=0 --num_held_out=0 --progress=false",
+  ExpectFailure(
+      kOptimize,
+      Cuboid() + " --num_forces=1000000 --num_probe_loads=0 --num_held_out=0 --progress=false",
+      {"training forces"});
+  ExpectFailure(kOptimize,
+                Cuboid() + " --num_forces=0 --num_probe_loads=0 --num_held_out=0 --progress=false",
                 {"--num_forces"});
 }
 
@@ -350,9 +377,11 @@ TEST_F(CliTest, AnUnwritableOutputOrReportIsRejectedNamingThePath) {
   for (const std::string& binary : {kEval, kOptimize}) {
     const std::string quick = binary == kOptimize ? kQuick : "";
     const std::set<std::string> before = ListDirectory(dir_);
-    for (const std::string& flag : {"--output=/nonexistent/dir/x.vtu", "--report=/nonexistent/dir/x.json"}) {
+    for (const std::string& flag :
+         {"--output=/nonexistent/dir/x.vtu", "--report=/nonexistent/dir/x.json"}) {
       // The other output goes into the test folder: it must not be written either.
-      const std::string other = flag[2] == 'o' ? " --report=" + Quote(Path("r.json")) : " --output=" + Quote(Path("o.vtu"));
+      const std::string other = flag[2] == 'o' ? " --report=" + Quote(Path("r.json"))
+                                               : " --output=" + Quote(Path("o.vtu"));
       const RunResult r = RunProgram(binary, Cuboid() + quick + " " + flag + other);
       EXPECT_FALSE(r.signaled) << r.output;
       EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -366,12 +395,16 @@ TEST_F(CliTest, AnUnwritableOutputOrReportIsRejectedNamingThePath) {
 TEST_F(CliTest, AMaterialOfAnotherMeshIsRejectedNamingTheFile) {
   // A valid material of the small box scene, used with the cuboid.
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("box_material.vtu")));
+  const RunResult made =
+      RunProgram(kEval, BoxScene("box.mesh") + " --output=" + Quote(Path("box_material.vtu")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
-  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("box_material.vtu")), {"--material", "box_material.vtu"});
-  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("no_such.vtu")), {"--material", "no_such.vtu"});
+  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("box_material.vtu")),
+                {"--material", "box_material.vtu"});
+  ExpectFailure(kEval, Cuboid() + " --material=" + Quote(Path("no_such.vtu")),
+                {"--material", "no_such.vtu"});
   // The box's own material is accepted.
-  const RunResult ok = RunProgram(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
+  const RunResult ok =
+      RunProgram(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("box_material.vtu")));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
@@ -413,7 +446,8 @@ TEST_F(CliTest, AMaterialIsMatchedElementByElementWhateverTheOrderOfTheirNodes) 
 
 TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
   WriteFile(Path("box.mesh"), BoxMedit());
-  const RunResult made = RunProgram(kEval, BoxScene("box.mesh") + " --vtu_encoding=ascii --output=" + Quote(Path("m.vtu")));
+  const RunResult made = RunProgram(
+      kEval, BoxScene("box.mesh") + " --vtu_encoding=ascii --output=" + Quote(Path("m.vtu")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   std::string vtu = ReadFile(Path("m.vtu"));
   // The stiffness_scale array holds 24 ones; make the third one negative.
@@ -424,13 +458,16 @@ TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
   at = vtu.find('1', at);
   vtu.replace(at, 1, "-1");
   WriteFile(Path("m.vtu"), vtu);
-  ExpectFailure(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("m.vtu")), {"--material", "m.vtu", "element 2"});
+  ExpectFailure(kEval, BoxScene("box.mesh") + " --material=" + Quote(Path("m.vtu")),
+                {"--material", "m.vtu", "element 2"});
 }
 
 // --- Determinism of the whole program. ----------------------------------------------------------
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {
-  const std::string args = Cuboid() + " --num_forces=8 --num_probe_loads=4 --num_held_out=2 --max_iterations=5 --progress=false";
+  const std::string args =
+      Cuboid() +
+      " --num_forces=8 --num_probe_loads=4 --num_held_out=2 --max_iterations=5 --progress=false";
   const RunResult a = RunProgram(kOptimize, args + " --output=" + Quote(Path("a.vtu")));
   const RunResult b = RunProgram(kOptimize, args + " --output=" + Quote(Path("b.vtu")));
   ASSERT_EQ(a.exit_code, 0) << a.output;

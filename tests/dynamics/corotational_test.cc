@@ -1,7 +1,7 @@
 #include "symmat/dynamics/corotational.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "tests/dynamics/dynamics_fixture.h"
 
@@ -18,7 +18,9 @@ TEST(PolarRotation, RecoversTheRotationOfAStretchedRotation) {
   Eigen::Matrix3d P;
   P << 1.3, 0.1, 0.0, 0.1, 0.8, 0.2, 0.0, 0.2, 1.1;  // symmetric positive definite stretch
   EXPECT_LT((PolarRotation(Q * P) - Q).norm(), 1e-12);
-  EXPECT_NEAR(PolarRotation(-Eigen::Matrix3d::Identity() * 0.5 + Eigen::Matrix3d::Zero()).determinant(), 1.0, 1e-12);
+  EXPECT_NEAR(
+      PolarRotation(-Eigen::Matrix3d::Identity() * 0.5 + Eigen::Matrix3d::Zero()).determinant(),
+      1.0, 1e-12);
 }
 
 TEST(Corotational, RigidRotationGivesNoElasticForce) {

@@ -29,7 +29,8 @@ struct DynamicsScene {
     std::vector<FixedRegion> regions;
     std::string error;
     EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.15", &regions, &error)) << error;
-    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters{}, nullptr, &error, constraints);
+    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters{}, nullptr, &error,
+                                constraints);
     EXPECT_TRUE(setup) << error;
   }
 

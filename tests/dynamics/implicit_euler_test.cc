@@ -28,13 +28,15 @@ TEST(ImplicitEuler, FirstStepFromRestSolvesTheRestAccelerationSystem) {
   EXPECT_LT((euler.velocity() / options.time_step - a.col(0)).norm(), 1e-10 * a.norm());
 }
 
-double RunAndCheckEnergyDecay(const DynamicsScene& scene, ElasticityModel model, double initial_speed) {
+double RunAndCheckEnergyDecay(const DynamicsScene& scene, ElasticityModel model,
+                              double initial_speed) {
   ImplicitEulerOptions options;
   options.model = model;
   options.alpha = 0.5;
   options.beta = 1e-3;
   const int V = scene.mesh.num_nodes();
-  ImplicitEuler euler(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), Eigen::VectorXd::Ones(V), options);
+  ImplicitEuler euler(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()),
+                      Eigen::VectorXd::Ones(V), options);
   std::string error;
   EXPECT_TRUE(euler.Initialize(&error)) << error;
   euler.SetState(Eigen::VectorXd::Zero(3 * V), initial_speed * UniformVector(3 * V, 7, -1, 1));
@@ -63,10 +65,12 @@ TEST(ImplicitEuler, CorotationalEqualsLinearForSmallDisplacements) {
   for (ElasticityModel model : {ElasticityModel::kLinear, ElasticityModel::kCorotational}) {
     ImplicitEulerOptions options;
     options.model = model;
-    ImplicitEuler euler(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), Eigen::VectorXd::Ones(V), options);
+    ImplicitEuler euler(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()),
+                        Eigen::VectorXd::Ones(V), options);
     std::string error;
     ASSERT_TRUE(euler.Initialize(&error)) << error;
-    for (int step = 0; step < 20; ++step) ASSERT_TRUE(euler.Step(step < 3 ? f : Eigen::VectorXd::Zero(3 * V), &error));
+    for (int step = 0; step < 20; ++step)
+      ASSERT_TRUE(euler.Step(step < 3 ? f : Eigen::VectorXd::Zero(3 * V), &error));
     u[model == ElasticityModel::kLinear ? 0 : 1] = euler.displacement();
   }
   ASSERT_GT(u[0].norm(), 0);

@@ -35,21 +35,22 @@ struct MassProblem {
     system = std::make_unique<RestAccelerationSystem>(setup, s, 0.01);
     std::string error;
     EXPECT_TRUE(system->Initialize(&error)) << error;
-    parameterization = std::make_unique<MassParameterization>(system->lumped_mass(), setup.node_is_fixed());
+    parameterization =
+        std::make_unique<MassParameterization>(system->lumped_mass(), setup.node_is_fixed());
     Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 3);
     loads << scene.Load("random:1"), scene.Load("random:2"), scene.Load("bump:3");
     const AsymmetryOperator& op = setup.volume_operator();
-    objective = std::make_unique<MassObjective>(system.get(), parameterization.get(), FreeColumns(op.S, setup.dofs()),
-                                                op.row_weights, RestrictRows(setup.dofs(), loads),
-                                                setup.FreeDofVolumes(), /*weight_fidelity=*/2.0, /*weight_reg=*/0.5,
-                                                weight_hinge);
+    objective = std::make_unique<MassObjective>(
+        system.get(), parameterization.get(), FreeColumns(op.S, setup.dofs()), op.row_weights,
+        RestrictRows(setup.dofs(), loads), setup.FreeDofVolumes(), /*weight_fidelity=*/2.0,
+        /*weight_reg=*/0.5, weight_hinge);
     EXPECT_TRUE(objective->Initialize(&error)) << error;
   }
 };
 
 // Central difference of J along d at q, against gradient . d.
-double DirectionalError(const MassObjective& objective, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                        const Eigen::VectorXd& gradient) {
+double DirectionalError(const MassObjective& objective, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& d, const Eigen::VectorXd& gradient) {
   const double step = 1e-5;
   double plus = 0, minus = 0;
   std::string error;
@@ -72,7 +73,8 @@ TEST(MassParameterization, KeepsFreeMassExactlyAndFixedNodesAtOne) {
   // Invariant to the scale of q, and the identity at q = 1.
   const Eigen::VectorXd q = UniformVector(p.num_parameters(), 4, 0.5, 2.0);
   EXPECT_LT((p.MassScale(q) - p.MassScale(3.0 * q)).norm(), 1e-12);
-  EXPECT_LT((p.MassScale(Eigen::VectorXd::Ones(p.num_parameters())).array() - 1).abs().maxCoeff(), 1e-14);
+  EXPECT_LT((p.MassScale(Eigen::VectorXd::Ones(p.num_parameters())).array() - 1).abs().maxCoeff(),
+            1e-14);
 }
 
 TEST(MassObjective, IsOneAtUnitMassWithNoFidelityOrRegularizerCost) {
@@ -80,8 +82,9 @@ TEST(MassObjective, IsOneAtUnitMassWithNoFidelityOrRegularizerCost) {
   double value = 0;
   MassObjectiveTerms terms;
   std::string error;
-  ASSERT_TRUE(problem.objective->EvaluateObjective(Eigen::VectorXd::Ones(problem.objective->NumParameters()), &value,
-                                                   nullptr, &terms, &error)) << error;
+  ASSERT_TRUE(problem.objective->EvaluateObjective(
+      Eigen::VectorXd::Ones(problem.objective->NumParameters()), &value, nullptr, &terms, &error))
+      << error;
   EXPECT_NEAR(terms.asymmetry, 1.0, 1e-12);
   EXPECT_NEAR(terms.fidelity, 0.0, 1e-20);
   EXPECT_NEAR(terms.regularizer, 0.0, 1e-20);
@@ -95,7 +98,8 @@ TEST(MassObjective, AdjointGradientMatchesCentralDifferences) {
     double value = 0;
     Eigen::VectorXd gradient;
     std::string error;
-    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, nullptr, &error)) << error;
+    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, nullptr, &error))
+        << error;
     const Eigen::VectorXd d = UniformVector(n, 20 + seed, -1, 1).normalized();
     EXPECT_LT(DirectionalError(*problem.objective, q, d, gradient), 1e-5) << "seed " << seed;
   }
@@ -112,8 +116,10 @@ TEST(MassObjective, AdjointGradientWithTheHingeMatchesCentralDifferences) {
     Eigen::VectorXd gradient;
     MassObjectiveTerms terms, plain_terms;
     std::string error;
-    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, &terms, &error)) << error;
-    ASSERT_TRUE(plain.objective->EvaluateObjective(q, &plain_value, nullptr, &plain_terms, &error)) << error;
+    ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, &terms, &error))
+        << error;
+    ASSERT_TRUE(plain.objective->EvaluateObjective(q, &plain_value, nullptr, &plain_terms, &error))
+        << error;
     EXPECT_NEAR(value, plain_value + 50.0 * terms.hinge, 1e-12 * value);
     active += terms.hinge > 0;
     const Eigen::VectorXd d = UniformVector(n, 20 + seed, -1, 1).normalized();
@@ -123,7 +129,8 @@ TEST(MassObjective, AdjointGradientWithTheHingeMatchesCentralDifferences) {
   double value = 0;
   MassObjectiveTerms terms;
   std::string error;
-  ASSERT_TRUE(problem.objective->EvaluateObjective(Eigen::VectorXd::Ones(n), &value, nullptr, &terms, &error));
+  ASSERT_TRUE(problem.objective->EvaluateObjective(Eigen::VectorXd::Ones(n), &value, nullptr,
+                                                   &terms, &error));
   EXPECT_EQ(terms.hinge, 0.0);
 }
 
@@ -138,8 +145,10 @@ TEST(MassObjective, DirectionalCheckRejectsAGradientWithoutTheNormalization) {
   std::string error;
   ASSERT_TRUE(problem.objective->EvaluateObjective(q, &value, &gradient, nullptr, &error)) << error;
   // Undo the projection: a wrong gradient that differs by a component along the masses.
-  const Eigen::VectorXd wrong = gradient + 0.1 * gradient.norm() * Eigen::VectorXd::Ones(n).normalized();
-  const Eigen::VectorXd d = Eigen::VectorXd::Ones(n).normalized() + 0.1 * UniformVector(n, 32, -1, 1).normalized();
+  const Eigen::VectorXd wrong =
+      gradient + 0.1 * gradient.norm() * Eigen::VectorXd::Ones(n).normalized();
+  const Eigen::VectorXd d =
+      Eigen::VectorXd::Ones(n).normalized() + 0.1 * UniformVector(n, 32, -1, 1).normalized();
   EXPECT_GT(DirectionalError(*problem.objective, q, d, wrong), 1e-3);
   EXPECT_LT(DirectionalError(*problem.objective, q, d, gradient), 1e-5);
 }
@@ -153,7 +162,8 @@ TEST(OptimizeMass, LowersTheTrainingAsymmetryAndKeepsTheFreeMass) {
   options.progress = false;
   MassOptimizationResult result;
   std::string error;
-  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error))
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options,
+                           &result, &error))
       << error;
   EXPECT_LT(result.final_terms.asymmetry, 0.95 * result.initial_terms.asymmetry);
   EXPECT_NEAR(result.free_mass_after / result.free_mass_before, 1.0, 1e-12);
@@ -168,9 +178,11 @@ TEST(OptimizeMass, LowersTheTrainingAsymmetryAndKeepsTheFreeMass) {
   // the safeguard), each keeping the free mass.
   options.num_validation_loads = 0;
   MassOptimizationResult boundary, volume;
-  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &boundary, &error));
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options,
+                           &boundary, &error));
   options.samples = SampleSet::kAllNodes;
-  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &volume, &error));
+  ASSERT_TRUE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options,
+                           &volume, &error));
   EXPECT_LT(volume.final_terms.asymmetry, 0.95 * volume.initial_terms.asymmetry);
   EXPECT_GT((volume.r - boundary.r).norm(), 1e-6);
   EXPECT_NEAR(volume.free_mass_after / volume.free_mass_before, 1.0, 1e-12);
@@ -206,14 +218,18 @@ TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeO
   Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 6);
   for (int j = 0; j < 6; ++j) loads.col(j) = scene.Load(guarded.validation_loads[j]);
   MassStateReport before, after;
-  ASSERT_TRUE(ReportMassState(*scene.setup, s, Eigen::VectorXd::Ones(scene.mesh.num_nodes()), 0.01, loads, 5,
-                              &before, &error)) << error;
+  ASSERT_TRUE(ReportMassState(*scene.setup, s, Eigen::VectorXd::Ones(scene.mesh.num_nodes()), 0.01,
+                              loads, 5, &before, &error))
+      << error;
   ASSERT_TRUE(ReportMassState(*scene.setup, s, guarded.r, 0.01, loads, 5, &after, &error)) << error;
-  for (int j = 0; j < 6; ++j) EXPECT_LE(after.loads[j].l2_rel, before.loads[j].l2_rel * (1 + 1e-12)) << j;
-  EXPECT_LE((after.omega.array() / before.omega.array() - 1).abs().maxCoeff(), options.max_frequency_change);
+  for (int j = 0; j < 6; ++j)
+    EXPECT_LE(after.loads[j].l2_rel, before.loads[j].l2_rel * (1 + 1e-12)) << j;
+  EXPECT_LE((after.omega.array() / before.omega.array() - 1).abs().maxCoeff(),
+            options.max_frequency_change);
   for (int j = 0; j < 6; ++j) {
     EXPECT_LE(std::abs(after.loads[j].max_displacement / before.loads[j].max_displacement - 1),
-              options.max_acceleration_change) << j;
+              options.max_acceleration_change)
+        << j;
   }
   EXPECT_NEAR(after.free_mass / before.free_mass, 1.0, 1e-12);
 }
@@ -252,14 +268,19 @@ TEST(OptimizeMass, RejectsBadOptionsNamingThem) {
     EXPECT_FALSE(OptimizeMass(*scene.setup, s, options, &result, &error));
     return error;
   };
-  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->time_step = 0; }).find("time step"), std::string::npos);
-  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->num_safeguard_steps = 0; }).find("num_safeguard_steps"),
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->time_step = 0; }).find("time step"),
             std::string::npos);
-  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->max_acceleration_change = -0.01; })
-                .find("max_acceleration_change"),
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) {
+              o->num_safeguard_steps = 0;
+            }).find("num_safeguard_steps"),
             std::string::npos);
-  EXPECT_NE(error_of([](MassOptimizationOptions* o) { o->max_frequency_change = std::nan(""); })
-                .find("max_frequency_change"),
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) {
+              o->max_acceleration_change = -0.01;
+            }).find("max_acceleration_change"),
+            std::string::npos);
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) {
+              o->max_frequency_change = std::nan("");
+            }).find("max_frequency_change"),
             std::string::npos);
 }
 
@@ -269,7 +290,8 @@ TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheValidationLoads) {
   options.first_seed = 480;
   MassOptimizationResult result;
   std::string error;
-  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error));
+  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options,
+                            &result, &error));
   EXPECT_NE(error.find("validation"), std::string::npos) << error;
 }
 
@@ -279,7 +301,8 @@ TEST(OptimizeMass, RejectsTrainingSeedsThatReachTheHeldOutLoads) {
   options.first_seed = 990;
   MassOptimizationResult result;
   std::string error;
-  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options, &result, &error));
+  EXPECT_FALSE(OptimizeMass(*scene.setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), options,
+                            &result, &error));
   EXPECT_NE(error.find("held-out"), std::string::npos) << error;
 }
 

@@ -14,7 +14,8 @@ namespace {
 // The closed form must give sum_i lambda_{i,e}^T K_e u_{i,e} exactly as the 12x12 element matrix
 // does, on a jittered box (tets of every shape and both orientations) with fixed nodes.
 TEST(AdjointGather, EqualsTheElementMatrixFormWithFixedNodes) {
-  TetMesh mesh = testing::MakeBoxMesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 1, 0.5), 4, 3, 2);
+  TetMesh mesh =
+      testing::MakeBoxMesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 1, 0.5), 4, 3, 2);
   testing::JitterNodes(&mesh, 0.1, 3);
   std::vector<bool> fixed(mesh.num_nodes(), false);
   for (int n = 0; n < mesh.num_nodes(); ++n) fixed[n] = mesh.V(n, 0) < 0.3;
@@ -39,7 +40,9 @@ TEST(AdjointGather, EqualsTheElementMatrixFormWithFixedNodes) {
     }
     elements_with_fixed_nodes += touches_fixed;
     const double expected = (Le.transpose() * assembler.element_stiffness(e) * Ue).trace();
-    EXPECT_NEAR(g[e], expected, 1e-11 * assembler.element_stiffness(e).norm() * Ue.norm() * Le.norm()) << "tet " << e;
+    EXPECT_NEAR(g[e], expected,
+                1e-11 * assembler.element_stiffness(e).norm() * Ue.norm() * Le.norm())
+        << "tet " << e;
   }
   EXPECT_GT(elements_with_fixed_nodes, 0);
 }

@@ -41,7 +41,8 @@ TEST(AsymmetryEnergy, GradientMatchesCentralDifferencesAlongRandomDirections) {
     ASSERT_TRUE(scene.energy->Evaluate(s, &value, &gradient, &error)) << error;
     ASSERT_EQ(gradient.size(), scene.num_tets());
     const double h = 1e-5;
-    const double fd = (Value(scene.energy.get(), s + h * d) - Value(scene.energy.get(), s - h * d)) / (2 * h);
+    const double fd =
+        (Value(scene.energy.get(), s + h * d) - Value(scene.energy.get(), s - h * d)) / (2 * h);
     const double analytic = gradient.dot(d);
     EXPECT_NEAR(analytic, fd, 1e-5 * std::abs(fd)) << "trial " << trial;
     EXPECT_GT(std::abs(fd), 1e-6 * value);
@@ -71,7 +72,8 @@ TEST(AsymmetryEnergy, ResidualsSquaredNormEqualsTheValue) {
   EnergyScene scene;
   ASSERT_TRUE(scene.energy);
   for (unsigned trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd s = trial == 0 ? Eigen::VectorXd::Ones(scene.num_tets()) : RandomInterior(scene.num_tets(), trial);
+    const Eigen::VectorXd s = trial == 0 ? Eigen::VectorXd::Ones(scene.num_tets())
+                                         : RandomInterior(scene.num_tets(), trial);
     Eigen::VectorXd r(scene.energy->num_residuals());
     std::string error;
     ASSERT_TRUE(scene.energy->EvaluateResiduals(s, r.data(), nullptr, &error)) << error;
@@ -133,7 +135,8 @@ TEST(AsymmetryEnergy, IsUnchangedWhenLengthsAreScaledByAThousand) {
   EnergyScene scaled(1000.0, 1e4, 6, &base.training);
   ASSERT_TRUE(scaled.energy);
   ASSERT_EQ(scaled.setup->dofs().num_free(), base.setup->dofs().num_free());
-  EXPECT_GT(std::abs(std::log10(scaled.energy->reference_value() / base.energy->reference_value())), 1.0);
+  EXPECT_GT(std::abs(std::log10(scaled.energy->reference_value() / base.energy->reference_value())),
+            1.0);
   for (unsigned trial = 0; trial < 2; ++trial) {
     const Eigen::VectorXd s = RandomInterior(base.num_tets(), 30 + trial);
     double v0 = 0, v1 = 0;
@@ -151,7 +154,8 @@ TEST(AsymmetryEnergy, IsUnchangedWhenTheModulusIsScaledByAMillion) {
   ASSERT_TRUE(base.energy);
   EnergyScene stiff(1.0, 1e10, 6, &base.training);
   ASSERT_TRUE(stiff.energy);
-  EXPECT_GT(std::abs(std::log10(stiff.energy->reference_value() / base.energy->reference_value())), 6.0);
+  EXPECT_GT(std::abs(std::log10(stiff.energy->reference_value() / base.energy->reference_value())),
+            6.0);
   const Eigen::VectorXd s = RandomInterior(base.num_tets(), 40);
   double v0 = 0, v1 = 0;
   Eigen::VectorXd g0, g1;
@@ -188,7 +192,9 @@ TEST(AsymmetryEnergy, ReportsAStiffnessThatIsNotPositiveDefinite) {
   EXPECT_FALSE(error.empty());
   // And recovers at a valid point.
   error.clear();
-  EXPECT_TRUE(scene.energy->Evaluate(Eigen::VectorXd::Ones(scene.num_tets()), &value, &gradient, &error)) << error;
+  EXPECT_TRUE(
+      scene.energy->Evaluate(Eigen::VectorXd::Ones(scene.num_tets()), &value, &gradient, &error))
+      << error;
   EXPECT_NEAR(value, 1.0, 1e-13);
 }
 
@@ -201,9 +207,11 @@ struct GuardedScene {
   GuardedScene() {
     const AsymmetryOperator& op = scene.setup->volume_operator();
     guards.resize(scene.training.F.rows(), 3);
-    guards << scene.training.F.col(0), scene.training.F.col(3), scene.training.F.col(1) + scene.training.F.col(2);
-    energy = std::make_unique<AsymmetryEnergy>(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights,
-                                               scene.training.F, scene.training.weights);
+    guards << scene.training.F.col(0), scene.training.F.col(3),
+        scene.training.F.col(1) + scene.training.F.col(2);
+    energy =
+        std::make_unique<AsymmetryEnergy>(scene.mesh, &scene.setup->assembler(), scene.S_free,
+                                          op.row_weights, scene.training.F, scene.training.weights);
     energy->SetGuardLoads(guards, weight);
     std::string error;
     EXPECT_TRUE(energy->Initialize(&error)) << error;
@@ -245,8 +253,8 @@ TEST(AsymmetryEnergy, RejectsAGuardLoadWithNoAsymmetryNamingIt) {
   EnergyScene scene;
   ASSERT_TRUE(scene.energy);
   const AsymmetryOperator& op = scene.setup->volume_operator();
-  AsymmetryEnergy energy(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights, scene.training.F,
-                         scene.training.weights);
+  AsymmetryEnergy energy(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights,
+                         scene.training.F, scene.training.weights);
   Eigen::MatrixXd guards = Eigen::MatrixXd::Zero(scene.training.F.rows(), 2);
   guards.col(0) = scene.training.F.col(0);
   energy.SetGuardLoads(guards, 1.0);
@@ -268,7 +276,8 @@ TEST(AsymmetryEnergy, GradientWithGuardsMatchesCentralDifferences) {
     ASSERT_TRUE(g.energy->Evaluate(s, &value, &gradient, &error)) << error;
     active += g.energy->last_guard_penalty() > 0;
     const double h = 1e-6;
-    const double fd = (Value(g.energy.get(), s + h * d) - Value(g.energy.get(), s - h * d)) / (2 * h);
+    const double fd =
+        (Value(g.energy.get(), s + h * d) - Value(g.energy.get(), s - h * d)) / (2 * h);
     EXPECT_NEAR(gradient.dot(d), fd, 1e-5 * std::abs(fd)) << "trial " << trial;
   }
   EXPECT_GT(active, 0);

@@ -21,12 +21,14 @@ class ScaledJacobian : public ceres::CostFunction {
     set_num_residuals(inner->num_residuals());
     *mutable_parameter_block_sizes() = inner->parameter_block_sizes();
   }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     if (!inner_->Evaluate(parameters, residuals, jacobians)) return false;
     if (jacobians == nullptr) return true;
     for (size_t k = 0; k < parameter_block_sizes().size(); ++k) {
       if (jacobians[k] == nullptr) continue;
-      for (int i = 0; i < num_residuals() * parameter_block_sizes()[k]; ++i) jacobians[k][i] *= factor_;
+      for (int i = 0; i < num_residuals() * parameter_block_sizes()[k]; ++i)
+        jacobians[k][i] *= factor_;
     }
     return true;
   }
@@ -51,8 +53,9 @@ TEST(AsymmetryResidual, PassesCeresGradientCheckerAtARandomInteriorPoint) {
   EXPECT_EQ(residual->num_residuals(), scene.energy->num_residuals());
   EXPECT_EQ(static_cast<int>(residual->parameter_block_sizes().size()), scene.num_tets());
   const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 61);
-  const ceres::GradientChecker checker(residual.get(), static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-                                       ceres::NumericDiffOptions());
+  const ceres::GradientChecker checker(
+      residual.get(), static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      ceres::NumericDiffOptions());
   ceres::GradientChecker::ProbeResults results;
   const bool ok = checker.Probe(BlockPointers(s).data(), 1e-5, &results);
   EXPECT_TRUE(ok) << "worst relative error " << results.maximum_relative_error;
@@ -66,8 +69,9 @@ TEST(AsymmetryResidual, GradientCheckerRejectsAJacobianScaledByTenPercent) {
   ASSERT_TRUE(residual) << error;
   const ScaledJacobian wrong(residual.get(), 1.1);
   const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 62);
-  const ceres::GradientChecker checker(&wrong, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-                                       ceres::NumericDiffOptions());
+  const ceres::GradientChecker checker(
+      &wrong, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      ceres::NumericDiffOptions());
   ceres::GradientChecker::ProbeResults results;
   EXPECT_FALSE(checker.Probe(BlockPointers(s).data(), 1e-5, &results));
   EXPECT_GT(results.maximum_relative_error, 0.05);
@@ -99,8 +103,9 @@ TEST(AsymmetryResidual, ResidualsMatchTheEnergy) {
 
 TEST(RegularizerResidual, PassesCeresGradientChecker) {
   const RegularizerResidual residual(0.1, 0.03);
-  const ceres::GradientChecker checker(&residual, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-                                       ceres::NumericDiffOptions());
+  const ceres::GradientChecker checker(
+      &residual, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      ceres::NumericDiffOptions());
   for (double s : {0.01, 0.4, 1.0, 1.7}) {
     const double* parameters[] = {&s};
     ceres::GradientChecker::ProbeResults results;
@@ -108,8 +113,9 @@ TEST(RegularizerResidual, PassesCeresGradientChecker) {
     EXPECT_NEAR(results.residuals[0] * results.residuals[0], 0.1 * 0.03 * (s - 1) * (s - 1), 1e-15);
   }
   const ScaledJacobian wrong(&residual, 1.1);
-  const ceres::GradientChecker wrong_checker(&wrong, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-                                             ceres::NumericDiffOptions());
+  const ceres::GradientChecker wrong_checker(
+      &wrong, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      ceres::NumericDiffOptions());
   const double s = 0.5;
   const double* parameters[] = {&s};
   EXPECT_FALSE(wrong_checker.Probe(parameters, 1e-8, nullptr));

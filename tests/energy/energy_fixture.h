@@ -20,7 +20,8 @@
 namespace symmat {
 namespace testing {
 
-inline Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
+inline Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S,
+                                               const DofMap& dofs) {
   Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
   for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
   return S * selector;
@@ -48,7 +49,8 @@ struct EnergyScene {
       : mesh(AsymmetricMirroredBox(length_scale)) {
     std::vector<FixedRegion> regions;
     std::string error;
-    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:" + std::to_string(0.15 * length_scale), &regions, &error))
+    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:" + std::to_string(0.15 * length_scale),
+                                  &regions, &error))
         << error;
     MaterialParameters material;
     material.youngs_modulus = modulus;
@@ -62,8 +64,9 @@ struct EnergyScene {
     } else {
       TrainingForceOptions options;
       options.num_forces = num_forces;
-      EXPECT_TRUE(ComputeTrainingForces(setup->assembler(), S_free, op.row_weights, setup->FreeDofVolumes(),
-                                        options, &training, &error)) << error;
+      EXPECT_TRUE(ComputeTrainingForces(setup->assembler(), S_free, op.row_weights,
+                                        setup->FreeDofVolumes(), options, &training, &error))
+          << error;
     }
     energy = std::make_unique<AsymmetryEnergy>(mesh, &setup->assembler(), S_free, op.row_weights,
                                                training.F, training.weights);

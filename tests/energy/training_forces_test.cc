@@ -12,7 +12,8 @@ using testing::EnergyScene;
 struct TrainingInputs {
   EnergyScene scene{1.0, 1e4, 1};
   const AsymmetryOperator& op() const { return scene.setup->volume_operator(); }
-  bool Compute(const TrainingForceOptions& options, TrainingForces* forces, std::string* error) const {
+  bool Compute(const TrainingForceOptions& options, TrainingForces* forces,
+               std::string* error) const {
     return ComputeTrainingForces(scene.setup->assembler(), scene.S_free, op().row_weights,
                                  scene.setup->FreeDofVolumes(), options, forces, error);
   }
@@ -51,7 +52,8 @@ TEST(ComputeTrainingForces, GivesModesNearlyInTheKernelOfS) {
   for (int j = 0; j < 8; ++j) {
     const Eigen::VectorXd z = forces.F.col(j).cwiseQuotient(volumes);  // kDensity: f = W_v z
     Z.col(j) = z;
-    const double residual = sqrt_w.cwiseProduct(in.scene.S_free * z).norm() / std::sqrt(z.dot(volumes.cwiseProduct(z)));
+    const double residual =
+        sqrt_w.cwiseProduct(in.scene.S_free * z).norm() / std::sqrt(z.dot(volumes.cwiseProduct(z)));
     largest = std::max(largest, residual);
     // The penalty only adds energy: the plain Rayleigh quotient is at most lambda, and most of it.
     const double rayleigh = z.dot(K_full * z) / z.dot(volumes.cwiseProduct(z));
@@ -65,7 +67,8 @@ TEST(ComputeTrainingForces, GivesModesNearlyInTheKernelOfS) {
   EXPECT_LT((gram - Eigen::MatrixXd::Identity(8, 8)).norm(), 1e-8);
   // A random field is far from the kernel.
   const Eigen::VectorXd r = Eigen::VectorXd::Random(volumes.size());
-  const double random_residual = sqrt_w.cwiseProduct(in.scene.S_free * r).norm() / std::sqrt(r.dot(volumes.cwiseProduct(r)));
+  const double random_residual =
+      sqrt_w.cwiseProduct(in.scene.S_free * r).norm() / std::sqrt(r.dot(volumes.cwiseProduct(r)));
   EXPECT_GT(random_residual, 20 * forces.max_kernel_residual);
 }
 
@@ -92,7 +95,8 @@ TEST(ComputeTrainingForces, NodalModelPutsForcesOnlyOnDofsThatSTouches) {
   ASSERT_TRUE(in.Compute(options, &forces, &error)) << error;
   std::vector<bool> touched(in.scene.S_free.cols(), false);
   for (int c = 0; c < in.scene.S_free.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(in.scene.S_free, c); it; ++it) touched[it.col()] = true;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(in.scene.S_free, c); it; ++it)
+      touched[it.col()] = true;
   int count = 0;
   for (bool t : touched) count += t;
   EXPECT_EQ(forces.num_dofs, count);
@@ -116,7 +120,6 @@ TEST(ComputeTrainingForces, RefusesAsManyForcesAsDofs) {
   EXPECT_FALSE(in.Compute(options, &forces, &error));
   EXPECT_NE(error.find("at least 1"), std::string::npos) << error;
 }
-
 
 }  // namespace
 }  // namespace symmat

@@ -165,7 +165,8 @@ TEST(StiffnessAssembler, AddsTheConstantTermToEveryAssemblyAndMultipliesByIt) {
   assembler.Assemble(s, &K);
   Eigen::SparseMatrix<double> C(dofs.num_free(), dofs.num_free());
   C.setFromTriplets(entries.begin(), entries.end());  // repeated entries add up
-  EXPECT_LT((Eigen::MatrixXd(K) - Eigen::MatrixXd(K0) - Eigen::MatrixXd(C)).norm(), 1e-12 * Eigen::MatrixXd(K).norm());
+  EXPECT_LT((Eigen::MatrixXd(K) - Eigen::MatrixXd(K0) - Eigen::MatrixXd(C)).norm(),
+            1e-12 * Eigen::MatrixXd(K).norm());
   // y += K_c x on full dofs is the symmetric product of the lower triangle.
   const Eigen::VectorXd x_free = Eigen::VectorXd::LinSpaced(dofs.num_free(), -1.0, 1.0);
   Eigen::VectorXd x_full = Eigen::VectorXd::Zero(dofs.num_full());
@@ -173,7 +174,8 @@ TEST(StiffnessAssembler, AddsTheConstantTermToEveryAssemblyAndMultipliesByIt) {
   Eigen::VectorXd y_full = Eigen::VectorXd::Ones(dofs.num_full());
   assembler.MultiplyConstantTerm(x_full, &y_full);
   const Eigen::VectorXd expected = C.selfadjointView<Eigen::Lower>() * x_free;
-  for (int i = 0; i < dofs.num_free(); ++i) EXPECT_NEAR(y_full[dofs.free_to_full[i]], 1.0 + expected[i], 1e-12);
+  for (int i = 0; i < dofs.num_free(); ++i)
+    EXPECT_NEAR(y_full[dofs.free_to_full[i]], 1.0 + expected[i], 1e-12);
   // Without a constant term again, Assemble() gives K0.
   assembler.SetConstantTerm({});
   EXPECT_FALSE(assembler.has_constant_term());

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "symmat/fem/dof_map.h"
 #include "symmat/fem/element_stiffness.h"
@@ -57,8 +57,8 @@ struct Scene {
 };
 
 // The scene file `name` in scenes/, with its material optionally changed.
-std::unique_ptr<Scene> SceneFromFile(const std::string& name, double length = 1.0, double modulus = 1.0,
-                                     double poisson_ratio = -1) {
+std::unique_ptr<Scene> SceneFromFile(const std::string& name, double length = 1.0,
+                                     double modulus = 1.0, double poisson_ratio = -1) {
   SceneConfig config;
   std::string error;
   EXPECT_TRUE(ReadSceneConfig(ScenePath(name), &config, &error)) << error;
@@ -83,7 +83,8 @@ Eigen::MatrixXd Loads(const Scene& scene, const std::vector<std::string>& names)
 }
 
 // Boundary l2_rel of each load at s (and checks that the displacements are finite).
-std::vector<double> L2Rel(const Scene& scene, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads) {
+std::vector<double> L2Rel(const Scene& scene, const Eigen::VectorXd& s,
+                          const Eigen::MatrixXd& loads) {
   std::vector<LoadEvaluation> evaluations;
   std::string error;
   EXPECT_TRUE(EvaluateLoads(*scene.setup, s, loads, &evaluations, &error)) << error;
@@ -108,7 +109,8 @@ StiffnessOptimizationOptions FewIterations(int iterations, int num_forces = 8) {
 
 // Runs the optimizer and checks what must hold for any scene: a usable result, every s finite
 // and within the bounds, an objective that did not go up (and went down by `min_decrease`).
-StiffnessOptimizationResult OptimizeAndCheck(const Scene& scene, const StiffnessOptimizationOptions& options,
+StiffnessOptimizationResult OptimizeAndCheck(const Scene& scene,
+                                             const StiffnessOptimizationOptions& options,
                                              double min_decrease = 0.0) {
   StiffnessOptimizationResult result;
   std::string error;
@@ -143,7 +145,8 @@ void ExpectProperElementStiffness(const Eigen::Matrix<double, 4, 3>& X, const ch
   // A rigid rotation about the centroid gives no force.
   const Eigen::Vector3d c = X.colwise().mean().transpose();
   Eigen::Matrix<double, 12, 1> u;
-  for (int a = 0; a < 4; ++a) u.segment<3>(3 * a) = Eigen::Vector3d(0.3, -0.2, 0.7).cross(X.row(a).transpose() - c);
+  for (int a = 0; a < 4; ++a)
+    u.segment<3>(3 * a) = Eigen::Vector3d(0.3, -0.2, 0.7).cross(X.row(a).transpose() - c);
   EXPECT_LE((K * u).norm(), 1e-9 * K.norm() * u.norm()) << what;
 }
 
@@ -181,12 +184,14 @@ TetMesh SymmetricMeshWithThinLayers(double thickness) {
 
 TEST(HardTets, ThinTetsOnAMirroredMeshStillGiveASymmetricResponse) {
   // Thin end layers (1e-3 thick against 0.25 wide elements) and elements stretched along x.
-  const Scene scene(SymmetricMeshWithThinLayers(1e-3), "reflection:0,0,0:1,0,0", "slab:0,0,0:1,0,0:0.3");
+  const Scene scene(SymmetricMeshWithThinLayers(1e-3), "reflection:0,0,0:1,0,0",
+                    "slab:0,0,0:1,0,0:0.3");
   ASSERT_TRUE(scene.setup) << scene.error;
   const Eigen::MatrixXd loads = Loads(scene, {"gravity", "down_ends", "outward", "random:3"});
   // The mesh is symmetric, so every symmetric load must give a symmetric displacement: this
   // checks point location and interpolation of images on the thin tets.
-  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads)) EXPECT_LT(l2, 1e-8);
+  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads))
+    EXPECT_LT(l2, 1e-8);
 }
 
 TEST(HardTets, OptimizationOnAnAsymmetricMeshWithThinTetsStaysFiniteAndWithinBounds) {
@@ -199,7 +204,8 @@ TEST(HardTets, OptimizationOnAnAsymmetricMeshWithThinTetsStaysFiniteAndWithinBou
   const Scene scene(std::move(mesh), "reflection:0,0,0:1,0,0", "slab:0,0,0:1,0,0:0.3");
   ASSERT_TRUE(scene.setup) << scene.error;
   const Eigen::MatrixXd loads = Loads(scene, {"down_ends", "random:5"});
-  const std::vector<double> before = L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads);
+  const std::vector<double> before =
+      L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads);
   EXPECT_GT(before[0], 1e-6);  // the mesh is asymmetric: there is something to fix
   const StiffnessOptimizationResult result = OptimizeAndCheck(scene, FewIterations(10), 0.05);
   L2Rel(scene, result.s, loads);
@@ -212,7 +218,8 @@ TEST(HardMaterials, NearlyIncompressibleMaterialGivesFiniteResultsAndTheOptimize
   const auto scene = SceneFromFile("cuboid_1k.json", 1.0, 1.0, 0.49);
   ASSERT_TRUE(scene->setup) << scene->error;
   const Eigen::MatrixXd loads = Loads(*scene, {"down_ends", "outward"});
-  const std::vector<double> before = L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
+  const std::vector<double> before =
+      L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
   const StiffnessOptimizationResult result = OptimizeAndCheck(*scene, FewIterations(10), 0.1);
   const std::vector<double> after = L2Rel(*scene, result.s, loads);
   EXPECT_LT(after[0], before[0]);
@@ -223,7 +230,8 @@ TEST(HardMeshes, TenfoldSizeContrastAcrossTheMirrorIsMeasuredAndReduced) {
   const auto scene = SceneFromFile("cuboid_graded10_4k.json");
   ASSERT_TRUE(scene->setup) << scene->error;
   const Eigen::MatrixXd loads = Loads(*scene, {"down_ends", "outward"});
-  const std::vector<double> before = L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
+  const std::vector<double> before =
+      L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
   for (double l2 : before) EXPECT_GT(l2, 1e-3);  // clearly asymmetric
   const StiffnessOptimizationResult result = OptimizeAndCheck(*scene, FewIterations(8), 0.1);
   const std::vector<double> after = L2Rel(*scene, result.s, loads);
@@ -235,7 +243,8 @@ TEST(HardScenes, FiveFoldRotationOfTheFanSceneOptimizesWithinBounds) {
   ASSERT_TRUE(scene->setup) << scene->error;
   EXPECT_EQ(scene->group->NonIdentityElements().size(), 4u);
   const Eigen::MatrixXd loads = Loads(*scene, {"spin", "down_ends"});
-  const std::vector<double> before = L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
+  const std::vector<double> before =
+      L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
   for (double l2 : before) EXPECT_GT(l2, 1e-4);
   const StiffnessOptimizationResult result = OptimizeAndCheck(*scene, FewIterations(6), 0.05);
   L2Rel(*scene, result.s, loads);
@@ -294,7 +303,8 @@ TEST(HardSamples, ImagesOutsideTheMeshAreInterpolatedOnTheBoundaryAndTheRunStill
   EXPECT_TRUE(op.row_weights.allFinite());
   EXPECT_GE(op.row_weights.minCoeff(), 0);
   const Eigen::MatrixXd loads = Loads(scene, {"gravity", "outward"});
-  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads)) EXPECT_GT(l2, 0);
+  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads))
+    EXPECT_GT(l2, 0);
   OptimizeAndCheck(scene, FewIterations(5));
 }
 
@@ -319,13 +329,15 @@ TEST(HardSamples, SamplesWithinRoundingOfTheMirrorPlaneAreFixedPointBlocks) {
 
 TEST(HardSamples, SamplesOnTheRotationAxisOfAFiveFoldMeshMeasureTheOffAxisComponent) {
   // RotatedAnnularWedge has a hole; the RotatedQuadrantBox has nodes on its 4-fold axis.
-  const Scene scene(testing::RotatedQuadrantBox(3, 0.03), "cyclic:0,0,0:0,0,1:4", "cylinder:0,0,0:0,0,1:0.4");
+  const Scene scene(testing::RotatedQuadrantBox(3, 0.03), "cyclic:0,0,0:0,0,1:4",
+                    "cylinder:0,0,0:0,0,1:0.4");
   ASSERT_TRUE(scene.setup) << scene.error;
   const AsymmetryOperator& op = scene.setup->volume_operator();
   EXPECT_GT(op.num_fixed_point_blocks, 0);
   // A symmetric load gives a symmetric answer, axis nodes included.
   const Eigen::MatrixXd loads = Loads(scene, {"spin", "gravity", "random:4"});
-  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads)) EXPECT_LT(l2, 1e-8);
+  for (double l2 : L2Rel(scene, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads))
+    EXPECT_LT(l2, 1e-8);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -343,7 +355,8 @@ TEST(HardSupports, ThreeFixedNodesGiveAFiniteAnswerThatBalancesTheLoad) {
   const Eigen::MatrixXd loads = Loads(scene, {"gravity", "down_ends", "random:9"});
   Eigen::MatrixXd U;
   std::string error;
-  ASSERT_TRUE(scene.setup->Solve(Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &U, &error)) << error;
+  ASSERT_TRUE(scene.setup->Solve(Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &U, &error))
+      << error;
   ASSERT_TRUE(U.allFinite());
   // The residual of K u = f on the free dofs is at rounding level relative to the load.
   Eigen::SparseMatrix<double> K;
@@ -364,7 +377,8 @@ TEST(HardSupports, ANodeThatNoTetUsesStaysAtRestAndDoesNotMakeKSingular) {
   const Eigen::MatrixXd loads = Loads(scene, {"gravity", "random:1"});
   Eigen::MatrixXd U;
   std::string error;
-  ASSERT_TRUE(scene.setup->Solve(Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &U, &error)) << error;
+  ASSERT_TRUE(scene.setup->Solve(Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &U, &error))
+      << error;
   EXPECT_TRUE(U.allFinite());
   EXPECT_EQ(U.row(3 * (scene.mesh.num_nodes() - 1)).norm(), 0.0);
   OptimizeAndCheck(scene, FewIterations(3));
@@ -401,7 +415,8 @@ void ExpectUnitInvariance(const std::vector<std::pair<double, double>>& length_a
   const auto base = ScaledCuboid(1, 1);
   ASSERT_TRUE(base->setup) << base->error;
   const std::vector<std::string> names = {"down_ends", "outward", "random:2"};
-  const std::vector<double> l2_base = L2Rel(*base, Eigen::VectorXd::Ones(base->mesh.num_tets()), Loads(*base, names));
+  const std::vector<double> l2_base =
+      L2Rel(*base, Eigen::VectorXd::Ones(base->mesh.num_tets()), Loads(*base, names));
   StiffnessOptimizationResult reference;
   std::string error;
   ASSERT_TRUE(OptimizeStiffness(*base->setup, options, &reference, &error)) << error;
@@ -410,8 +425,10 @@ void ExpectUnitInvariance(const std::vector<std::pair<double, double>>& length_a
     const auto scaled = ScaledCuboid(length, modulus);
     ASSERT_TRUE(scaled->setup) << scaled->error;
     EXPECT_EQ(scaled->setup->num_fixed_nodes(), base->setup->num_fixed_nodes());
-    const std::vector<double> l2 = L2Rel(*scaled, Eigen::VectorXd::Ones(scaled->mesh.num_tets()), Loads(*scaled, names));
-    for (size_t j = 0; j < names.size(); ++j) EXPECT_NEAR(l2[j], l2_base[j], 1e-8 * l2_base[j]) << names[j];
+    const std::vector<double> l2 =
+        L2Rel(*scaled, Eigen::VectorXd::Ones(scaled->mesh.num_tets()), Loads(*scaled, names));
+    for (size_t j = 0; j < names.size(); ++j)
+      EXPECT_NEAR(l2[j], l2_base[j], 1e-8 * l2_base[j]) << names[j];
     StiffnessOptimizationResult result;
     ASSERT_TRUE(OptimizeStiffness(*scaled->setup, options, &result, &error)) << error;
     // The training eigenvalues scale like E / L^2 (K ~ E L, W_v ~ L^3).

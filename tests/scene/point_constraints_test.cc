@@ -39,7 +39,8 @@ TEST(PointConstraints, AreTheRegionsNodesAndTheirImagesWithEveryNodeFree) {
   for (const PointConstraint& p : points) {
     const Eigen::Vector3d image = c.mirror.NonIdentityElements()[0].Apply(p.position);
     double nearest = 1e300;
-    for (const PointConstraint& q : points) nearest = std::min(nearest, (q.position - image).norm());
+    for (const PointConstraint& q : points)
+      nearest = std::min(nearest, (q.position - image).norm());
     EXPECT_LT(nearest, 1e-12);
     // Interpolation weights reproduce the position (inside the mesh: a partition of unity).
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
@@ -59,12 +60,15 @@ TEST(PointConstraints, HoldTheirPointsStillUnderALoad) {
   ASSERT_TRUE(c.pairs->Solve(Eigen::VectorXd::Ones(c.mesh.num_tets()), f, &u, &error)) << error;
   const double largest = u.reshaped(3, c.mesh.num_nodes()).colwise().norm().maxCoeff();
   ASSERT_GT(largest, 0);
-  const Eigen::Matrix3Xd at_points = ConstrainedDisplacements(c.pairs->constraint_points(), u.col(0));
+  const Eigen::Matrix3Xd at_points =
+      ConstrainedDisplacements(c.pairs->constraint_points(), u.col(0));
   EXPECT_LT(at_points.colwise().norm().maxCoeff(), 1e-3 * largest);
   // And the same load moves the free ends as much as with exact Dirichlet (within a factor 2).
   Eigen::MatrixXd u_dirichlet;
-  ASSERT_TRUE(c.dirichlet->Solve(Eigen::VectorXd::Ones(c.mesh.num_tets()), f, &u_dirichlet, &error)) << error;
-  const double largest_dirichlet = u_dirichlet.reshaped(3, c.mesh.num_nodes()).colwise().norm().maxCoeff();
+  ASSERT_TRUE(c.dirichlet->Solve(Eigen::VectorXd::Ones(c.mesh.num_tets()), f, &u_dirichlet, &error))
+      << error;
+  const double largest_dirichlet =
+      u_dirichlet.reshaped(3, c.mesh.num_nodes()).colwise().norm().maxCoeff();
   EXPECT_GT(largest, 0.5 * largest_dirichlet);
   EXPECT_LT(largest, 2.0 * largest_dirichlet);
 }
@@ -72,7 +76,8 @@ TEST(PointConstraints, HoldTheirPointsStillUnderALoad) {
 TEST(PointConstraints, PenaltyEntriesAreTheSpringsOfEachPoint) {
   // One point inside a tet, weights w: kappa w_a w_b on every coordinate, lower triangle only.
   const DofMap dofs = MakeDofMap(4, std::vector<bool>(4, false));
-  const PointConstraint p{Eigen::Vector3d::Zero(), {{0, 1, 2, 3}}, Eigen::Vector4d(0.1, 0.2, 0.3, 0.4)};
+  const PointConstraint p{
+      Eigen::Vector3d::Zero(), {{0, 1, 2, 3}}, Eigen::Vector4d(0.1, 0.2, 0.3, 0.4)};
   const std::vector<Eigen::Triplet<double>> entries = PenaltyEntries({p}, dofs, 2.0);
   Eigen::SparseMatrix<double> K(12, 12);
   K.setFromTriplets(entries.begin(), entries.end());

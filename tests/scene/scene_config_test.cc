@@ -34,7 +34,8 @@ void ExpectRejected(const std::string& name, const std::string& json, const std:
   EXPECT_TRUE(HasText(error, text)) << error;
 }
 
-const char kMinimal[] = R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1"})";
+const char kMinimal[] =
+    R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1"})";
 
 TEST(ReadSceneConfig, ReadsEverySceneShippedInTheScenesFolder) {
   int count = 0;
@@ -59,7 +60,8 @@ TEST(ReadSceneConfig, ReadsEverySceneShippedInTheScenesFolder) {
 TEST(ReadSceneConfig, ReadsEveryFieldOfAScene) {
   SceneConfig scene;
   std::string error;
-  ASSERT_TRUE(ReadSceneConfig(std::string(SYMMAT_SCENES_DIR) + "/fan5_3k.json", &scene, &error)) << error;
+  ASSERT_TRUE(ReadSceneConfig(std::string(SYMMAT_SCENES_DIR) + "/fan5_3k.json", &scene, &error))
+      << error;
   EXPECT_EQ(scene.name, "fan5_3k");
   EXPECT_EQ(scene.mesh_path, std::string(SYMMAT_SCENES_DIR) + "/fan5_3k.msh");
   EXPECT_EQ(scene.material.youngs_modulus, 10000);
@@ -72,7 +74,8 @@ TEST(ReadSceneConfig, ReadsEveryFieldOfAScene) {
   EXPECT_FALSE(scene.train_on_loads);
   EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);  // the default
   const std::string path = WriteScene(
-      "point_pairs.json", R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
+      "point_pairs.json",
+      R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
                               "constraints": "point_pairs"})");
   ASSERT_TRUE(ReadSceneConfig(path, &scene, &error)) << error;
   EXPECT_EQ(scene.constraints, ConstraintModel::kPointPairs);
@@ -88,7 +91,8 @@ TEST(ReadSceneConfig, ResolvesTheMeshAgainstTheSceneFolderAndKeepsAbsolutePaths)
   EXPECT_EQ(scene.material.youngs_modulus, MaterialParameters().youngs_modulus);
   EXPECT_TRUE(scene.loads.empty());
   const std::string absolute = WriteScene(
-      "absolute.json", R"({"mesh": "/data/m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
+      "absolute.json",
+      R"({"mesh": "/data/m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
                           "train_on_loads": true, "loads": ["gravity"], "youngs_modulus": 2e5})");
   ASSERT_TRUE(ReadSceneConfig(absolute, &scene, &error)) << error;
   EXPECT_EQ(scene.mesh_path, "/data/m.msh");
@@ -112,36 +116,46 @@ TEST(ReadSceneConfig, RejectsMalformedJson) {
 }
 
 TEST(ReadSceneConfig, RejectsAnUnknownKey) {
-  ExpectRejected("unknown.json",
-                 R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1", "youngs_modulu": 3})",
-                 "unknown key \"youngs_modulu\"");
+  ExpectRejected(
+      "unknown.json",
+      R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1", "youngs_modulu": 3})",
+      "unknown key \"youngs_modulu\"");
 }
 
 TEST(ReadSceneConfig, RejectsValuesOfTheWrongType) {
   const std::string base = R"("symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1")";
   ExpectRejected("mesh_number.json", "{\"mesh\": 3, " + base + "}", "\"mesh\" must be a string");
-  ExpectRejected("modulus_string.json", "{\"mesh\": \"m.msh\", \"youngs_modulus\": \"big\", " + base + "}",
+  ExpectRejected("modulus_string.json",
+                 "{\"mesh\": \"m.msh\", \"youngs_modulus\": \"big\", " + base + "}",
                  "\"youngs_modulus\" must be a number");
   ExpectRejected("nu_bool.json", "{\"mesh\": \"m.msh\", \"poisson_ratio\": true, " + base + "}",
                  "\"poisson_ratio\" must be a number");
-  ExpectRejected("constraints_glue.json", "{\"mesh\": \"m.msh\", \"constraints\": \"glue\", " + base + "}",
+  ExpectRejected("constraints_glue.json",
+                 "{\"mesh\": \"m.msh\", \"constraints\": \"glue\", " + base + "}",
                  "\"constraints\" must be \"dirichlet\" or \"point_pairs\"");
   ExpectRejected("loads_string.json", "{\"mesh\": \"m.msh\", \"loads\": \"gravity\", " + base + "}",
                  "\"loads\" must be an array");
-  ExpectRejected("loads_number.json", "{\"mesh\": \"m.msh\", \"loads\": [\"gravity\", 2], " + base + "}",
+  ExpectRejected("loads_number.json",
+                 "{\"mesh\": \"m.msh\", \"loads\": [\"gravity\", 2], " + base + "}",
                  "\"loads\" must be an array");
-  ExpectRejected("dynamics_string.json", "{\"mesh\": \"m.msh\", \"dynamics\": \"yes\", " + base + "}",
+  ExpectRejected("dynamics_string.json",
+                 "{\"mesh\": \"m.msh\", \"dynamics\": \"yes\", " + base + "}",
                  "\"dynamics\" must be true or false");
-  ExpectRejected("name_number.json", "{\"mesh\": \"m.msh\", \"name\": 1, " + base + "}", "\"name\" must be a string");
-  ExpectRejected("fix_array.json", R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": ["box"]})",
+  ExpectRejected("name_number.json", "{\"mesh\": \"m.msh\", \"name\": 1, " + base + "}",
+                 "\"name\" must be a string");
+  ExpectRejected("fix_array.json",
+                 R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": ["box"]})",
                  "\"fix\" must be a string");
 }
 
 TEST(ReadSceneConfig, RejectsAMissingRequiredKey) {
-  ExpectRejected("no_mesh.json", R"({"symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1"})",
+  ExpectRejected("no_mesh.json",
+                 R"({"symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1"})",
                  "\"mesh\" must be given");
-  ExpectRejected("no_symmetry.json", R"({"mesh": "m.msh", "fix": "box:0,0,0,1,1,1"})", "\"symmetry\" must be given");
-  ExpectRejected("no_fix.json", R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0"})", "\"fix\" must be given");
+  ExpectRejected("no_symmetry.json", R"({"mesh": "m.msh", "fix": "box:0,0,0,1,1,1"})",
+                 "\"symmetry\" must be given");
+  ExpectRejected("no_fix.json", R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0"})",
+                 "\"fix\" must be given");
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ class StaticSetupTest : public ::testing::Test {
   std::string CreateError(const SymmetryGroup& group, const std::string& fix,
                           const MaterialParameters& material = MaterialParameters()) {
     std::string error;
-    EXPECT_FALSE(StaticSetup::Create(*mesh_, group, Regions(fix), material, nullptr, &error)) << fix;
+    EXPECT_FALSE(StaticSetup::Create(*mesh_, group, Regions(fix), material, nullptr, &error))
+        << fix;
     EXPECT_FALSE(error.empty());
     return error;
   }
@@ -42,8 +43,8 @@ TetMesh* StaticSetupTest::mesh_ = nullptr;
 TEST_F(StaticSetupTest, BuildsTheCuboidSceneWithItsOperators) {
   std::string error;
   std::vector<std::string> warnings;
-  const auto setup = StaticSetup::Create(*mesh_, mirror_, Regions("slab:0,0,0:1,0,0:0.3"), MaterialParameters(),
-                                         &warnings, &error);
+  const auto setup = StaticSetup::Create(*mesh_, mirror_, Regions("slab:0,0,0:1,0,0:0.3"),
+                                         MaterialParameters(), &warnings, &error);
   ASSERT_TRUE(setup) << error;
   EXPECT_GT(setup->num_fixed_nodes(), 0);
   EXPECT_EQ(setup->dofs().num_free(), 3 * (mesh_->num_nodes() - setup->num_fixed_nodes()));
@@ -62,8 +63,8 @@ TEST_F(StaticSetupTest, LeavesNodesThatBelongToNoTetOutOfTheSolve) {
   mesh.V.row(mesh.num_nodes() - 1) << 1.0, 0.0, 0.0;  // inside the cuboid, in no tet
   std::string error;
   std::vector<std::string> warnings;
-  const auto setup =
-      StaticSetup::Create(mesh, mirror_, Regions("slab:0,0,0:1,0,0:0.3"), MaterialParameters(), &warnings, &error);
+  const auto setup = StaticSetup::Create(mesh, mirror_, Regions("slab:0,0,0:1,0,0:0.3"),
+                                         MaterialParameters(), &warnings, &error);
   ASSERT_TRUE(setup) << error;
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_TRUE(HasText(warnings[0], "1 nodes belong to no tet"));
@@ -89,8 +90,10 @@ TEST_F(StaticSetupTest, RejectsAFixRegionThatIsNotSymmetric) {
   EXPECT_TRUE(HasText(CreateError(mirror_, "slab:0.5,0,0:1,0,0:0.3"), "not symmetric"));
   // Symmetric regions as a pair are fine.
   std::string ok_error;
-  EXPECT_TRUE(StaticSetup::Create(*mesh_, mirror_, Regions("box:1.5,-1,-1,2.5,1,1;box:-2.5,-1,-1,-1.5,1,1"),
-                                  MaterialParameters(), nullptr, &ok_error)) << ok_error;
+  EXPECT_TRUE(StaticSetup::Create(*mesh_, mirror_,
+                                  Regions("box:1.5,-1,-1,2.5,1,1;box:-2.5,-1,-1,-1.5,1,1"),
+                                  MaterialParameters(), nullptr, &ok_error))
+      << ok_error;
 }
 
 TEST_F(StaticSetupTest, RejectsAMeshFarFromSymmetricUnderTheGivenMirror) {
@@ -110,8 +113,8 @@ TEST_F(StaticSetupTest, WarnsAboutAMeshThatIsSlightlyAsymmetric) {
   const Reflection mirror({offset, 0, 0}, {1, 0, 0});
   std::string error;
   std::vector<std::string> warnings;
-  const auto setup = StaticSetup::Create(*mesh_, mirror, Regions("slab:0.02,0,0:1,0,0:0.3"), MaterialParameters(),
-                                         &warnings, &error);
+  const auto setup = StaticSetup::Create(*mesh_, mirror, Regions("slab:0.02,0,0:1,0,0:0.3"),
+                                         MaterialParameters(), &warnings, &error);
   ASSERT_TRUE(setup) << error;
   EXPECT_GT(setup->boundary_symmetry_defect(), 0.005);
   ASSERT_EQ(warnings.size(), 1u);
@@ -119,9 +122,14 @@ TEST_F(StaticSetupTest, WarnsAboutAMeshThatIsSlightlyAsymmetric) {
 }
 
 TEST_F(StaticSetupTest, RejectsBadMaterials) {
-  for (const auto& [E, nu, rho] : std::vector<std::tuple<double, double, double>>{
-           {1e4, 0.5, 1}, {1e4, 0.6, 1}, {1e4, -1.0, 1}, {0, 0.3, 1}, {-1e4, 0.3, 1}, {1e4, 0.3, 0},
-           {std::nan(""), 0.3, 1}}) {
+  for (const auto& [E, nu, rho] :
+       std::vector<std::tuple<double, double, double>>{{1e4, 0.5, 1},
+                                                       {1e4, 0.6, 1},
+                                                       {1e4, -1.0, 1},
+                                                       {0, 0.3, 1},
+                                                       {-1e4, 0.3, 1},
+                                                       {1e4, 0.3, 0},
+                                                       {std::nan(""), 0.3, 1}}) {
     MaterialParameters material;
     material.youngs_modulus = E;
     material.poisson_ratio = nu;
@@ -138,8 +146,8 @@ TEST_F(StaticSetupTest, RejectsAGroupThatIsNotAGroup) {
 
 TEST_F(StaticSetupTest, SolveReportsAWrongOrIndefiniteStiffness) {
   std::string error;
-  const auto setup = StaticSetup::Create(*mesh_, mirror_, Regions("slab:0,0,0:1,0,0:0.3"), MaterialParameters(),
-                                         nullptr, &error);
+  const auto setup = StaticSetup::Create(*mesh_, mirror_, Regions("slab:0,0,0:1,0,0:0.3"),
+                                         MaterialParameters(), nullptr, &error);
   ASSERT_TRUE(setup) << error;
   Eigen::MatrixXd u;
   const Eigen::MatrixXd loads = Eigen::MatrixXd::Ones(3 * mesh_->num_nodes(), 1);

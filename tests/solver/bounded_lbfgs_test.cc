@@ -77,7 +77,8 @@ class TurnsNonFiniteAfter : public ceres::FirstOrderFunction {
     if (++count_ >= fail_at_) {
       if (mode_ == Mode::kNanCost) *cost = std::numeric_limits<double>::quiet_NaN();
       if (mode_ == Mode::kInfiniteCost) *cost = std::numeric_limits<double>::infinity();
-      if (mode_ == Mode::kNanGradient && gradient) gradient[1] = std::numeric_limits<double>::quiet_NaN();
+      if (mode_ == Mode::kNanGradient && gradient)
+        gradient[1] = std::numeric_limits<double>::quiet_NaN();
       return true;
     }
     seen_.push_back({Eigen::Vector2d(x[0], x[1]), *cost});
@@ -128,7 +129,8 @@ TEST(MinimizeWithBounds, FindsTheRosenbrockMinimumInsideTheBox) {
   const Rosenbrock f;
   Eigen::VectorXd x(2);
   x << -1.2, 1;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
   EXPECT_TRUE(summary.success) << summary.message;
   EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-4) << x.transpose();
   EXPECT_LT(summary.final_objective, 1e-8);
@@ -140,7 +142,8 @@ TEST(MinimizeWithBounds, FindsTheRosenbrockMinimumOnAnActiveBound) {
   const Rosenbrock f;
   Eigen::VectorXd x(2);
   x << -1.2, 1;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(0.5, 2), Tight(), &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(0.5, 2), Tight(), &x);
   EXPECT_TRUE(summary.success) << summary.message;
   EXPECT_LT((x - Eigen::Vector2d(0.5, 0.25)).norm(), 1e-5) << x.transpose();
   EXPECT_EQ(x[0], 0.5);
@@ -162,7 +165,8 @@ TEST(MinimizeWithBounds, GivesTheSameAnswerWithADiagonalPreconditioner) {
   EXPECT_TRUE(s2.success) << s2.message;
   const Eigen::VectorXd expected = c.cwiseMax(lower).cwiseMin(upper);
   EXPECT_LT((plain - expected).lpNorm<Eigen::Infinity>(), 1e-6) << plain.transpose();
-  EXPECT_LT((preconditioned - expected).lpNorm<Eigen::Infinity>(), 1e-6) << preconditioned.transpose();
+  EXPECT_LT((preconditioned - expected).lpNorm<Eigen::Infinity>(), 1e-6)
+      << preconditioned.transpose();
   // The exact Hessian diagonal makes the scaled problem trivial.
   EXPECT_LE(s2.iterations, s1.iterations);
 }
@@ -171,7 +175,8 @@ TEST(MinimizeWithBounds, StopsOnAFailedEvaluationAndKeepsTheBestPoint) {
   const FailsAfter f(12);
   Eigen::VectorXd x(2);
   x << -1.2, 1;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
   EXPECT_FALSE(summary.success);
   EXPECT_NE(summary.message.find("evaluation failed"), std::string::npos) << summary.message;
   EXPECT_EQ(summary.evaluations, 12);
@@ -179,7 +184,8 @@ TEST(MinimizeWithBounds, StopsOnAFailedEvaluationAndKeepsTheBestPoint) {
   // x is one of the points evaluated, its value is the reported final objective, the lowest of
   // the iterates, and no worse than the start.
   bool found = false;
-  for (const auto& p : f.seen_) found |= p.x == Eigen::Vector2d(x) && p.cost == summary.final_objective;
+  for (const auto& p : f.seen_)
+    found |= p.x == Eigen::Vector2d(x) && p.cost == summary.final_objective;
   EXPECT_TRUE(found) << x.transpose();
   double lowest = summary.objective_history.front();
   for (double v : summary.objective_history) lowest = std::min(lowest, v);
@@ -191,7 +197,8 @@ TEST(MinimizeWithBounds, StopsOnTheFirstEvaluationFailingAndLeavesTheStart) {
   const FailsAfter f(1);
   Eigen::VectorXd x(2);
   x << 0.3, 0.4;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
   EXPECT_FALSE(summary.success);
   EXPECT_EQ(x, Eigen::Vector2d(0.3, 0.4));
 }
@@ -206,7 +213,8 @@ TEST(MinimizeWithBounds, StopsWhenTheCallbackSaysSo) {
     ++calls;
     return iteration < 3;
   };
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
   EXPECT_EQ(summary.iterations, 3);
   EXPECT_EQ(calls, 3);
   EXPECT_NE(summary.message.find("callback"), std::string::npos);
@@ -218,7 +226,8 @@ TEST(MinimizeWithBounds, RespectsTheIterationLimit) {
   x << -1.2, 1;
   BoundedLbfgsOptions options = Tight();
   options.max_iterations = 4;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
   EXPECT_TRUE(summary.success);
   EXPECT_EQ(summary.iterations, 4);
   EXPECT_NE(summary.message.find("iteration limit"), std::string::npos) << summary.message;
@@ -240,7 +249,8 @@ TEST(MinimizeWithBounds, RespectsTheTimeLimitAndKeepsTheBestPoint) {
   x << -1.2, 1;
   BoundedLbfgsOptions options = Tight();
   options.max_seconds = 0.05;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
   EXPECT_TRUE(summary.success);
   EXPECT_NE(summary.message.find("time limit"), std::string::npos) << summary.message;
   EXPECT_GE(summary.iterations, 1);
@@ -257,20 +267,23 @@ TEST(MinimizeWithBounds, StopsOnANonFiniteValueOrGradientNamingTheIterationAndKe
     const TurnsNonFiniteAfter f(15, mode);
     Eigen::VectorXd x(2);
     x << -1.2, 1;
-    const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+    const SolverSummary summary =
+        MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
     SCOPED_TRACE(static_cast<int>(mode));
     EXPECT_FALSE(summary.success);
     EXPECT_EQ(summary.evaluations, 15);
     EXPECT_GT(summary.iterations, 0);
     // The message names the iteration reached (the number of completed iterations).
-    EXPECT_NE(summary.message.find("iteration " + std::to_string(summary.iterations)), std::string::npos)
+    EXPECT_NE(summary.message.find("iteration " + std::to_string(summary.iterations)),
+              std::string::npos)
         << summary.message;
     // The returned point is finite, was evaluated with a finite cost equal to the reported final
     // objective, and that objective is the lowest of the history and below the start.
     ASSERT_TRUE(x.allFinite());
     EXPECT_TRUE(std::isfinite(summary.final_objective));
     bool found = false;
-    for (const auto& p : f.seen_) found |= p.x == Eigen::Vector2d(x) && p.cost == summary.final_objective;
+    for (const auto& p : f.seen_)
+      found |= p.x == Eigen::Vector2d(x) && p.cost == summary.final_objective;
     EXPECT_TRUE(found) << x.transpose();
     for (double v : summary.objective_history) EXPECT_TRUE(std::isfinite(v));
     EXPECT_EQ(summary.final_objective, *std::min_element(summary.objective_history.begin(),
@@ -305,7 +318,8 @@ TEST(MinimizeWithBounds, AFailureDuringIterationKIsReportedAfterKMinusOneComplet
     };
     Eigen::VectorXd x(2);
     x << -1.2, 1;
-    const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+    const SolverSummary summary =
+        MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
     EXPECT_FALSE(summary.success) << k;
     EXPECT_EQ(summary.iterations, k - 1);
     EXPECT_NE(summary.message.find("at iteration " + std::to_string(k - 1)), std::string::npos)
@@ -322,7 +336,8 @@ TEST(MinimizeWithBounds, AStartOutsideTheBoxIsProjectedOntoIt) {
   const Rosenbrock f;
   Eigen::VectorXd x(2);
   x << 5, -7;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), Tight(), &x);
   EXPECT_TRUE(summary.success) << summary.message;
   EXPECT_LE(x.lpNorm<Eigen::Infinity>(), 2.0);
   EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-4) << x.transpose();
@@ -334,7 +349,8 @@ TEST(MinimizeWithBounds, AZeroIterationLimitEvaluatesTheStartAndReturnsIt) {
   x << -1.2, 1;
   BoundedLbfgsOptions options = Tight();
   options.max_iterations = 0;
-  const SolverSummary summary = MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
+  const SolverSummary summary =
+      MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
   EXPECT_TRUE(summary.success) << summary.message;
   EXPECT_EQ(summary.iterations, 0);
   EXPECT_EQ(summary.evaluations, 1);
@@ -346,7 +362,8 @@ TEST(ProjectedGradientNorm, ClipsTheStepToTheBoxAndCountsActiveBounds) {
   const Eigen::Vector3d x(0, 0.5, 1), lower(0, 0, 0), upper(1, 1, 1);
   int active = 0;
   // Pushing out of the box on both bounds gives nothing; inside, the full step (clipped).
-  EXPECT_DOUBLE_EQ(ProjectedGradientNorm(x, Eigen::Vector3d(1, 0.2, -1), lower, upper, &active), 0.2);
+  EXPECT_DOUBLE_EQ(ProjectedGradientNorm(x, Eigen::Vector3d(1, 0.2, -1), lower, upper, &active),
+                   0.2);
   EXPECT_EQ(active, 2);
   EXPECT_DOUBLE_EQ(ProjectedGradientNorm(x, Eigen::Vector3d(-3, 0, 0), lower, upper), 1.0);
 }

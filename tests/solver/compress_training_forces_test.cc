@@ -37,7 +37,8 @@ TEST(CompressTrainingForces, KeepsTheFewestDirectionsThatCarryTheShare) {
   Problem p;
   // Make F(1) sit in two directions: the response map sees mostly two force combinations.
   Eigen::MatrixXd basis = Eigen::MatrixXd::Random(30, 2);
-  p.A1 = Eigen::MatrixXd::Random(15, 2) * basis.transpose() + 1e-4 * Eigen::MatrixXd::Random(15, 30);
+  p.A1 =
+      Eigen::MatrixXd::Random(15, 2) * basis.transpose() + 1e-4 * Eigen::MatrixXd::Random(15, 30);
   const double total = Energy(p.A1, p.F, p.w);
   for (const double tolerance : {1e-2, 1e-6}) {
     Eigen::MatrixXd F = p.F;
@@ -49,7 +50,8 @@ TEST(CompressTrainingForces, KeepsTheFewestDirectionsThatCarryTheShare) {
     EXPECT_NEAR(Energy(p.A1, F, w), info.kept_share * total, 1e-10 * total);
     // One direction fewer would not carry the share.
     Eigen::MatrixXd F_fewer = F.leftCols(info.num_after - 1);
-    EXPECT_LT(Energy(p.A1, F_fewer, Eigen::VectorXd::Ones(info.num_after - 1)), (1 - tolerance) * total);
+    EXPECT_LT(Energy(p.A1, F_fewer, Eigen::VectorXd::Ones(info.num_after - 1)),
+              (1 - tolerance) * total);
   }
   Eigen::MatrixXd F = p.F;
   Eigen::VectorXd w = p.w;

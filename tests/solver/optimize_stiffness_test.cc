@@ -32,7 +32,9 @@ struct Cuboid {
     EXPECT_EQ(config.fix, "slab:0,0,0:1,0,0:0.3");
     EXPECT_TRUE(ParseSymmetry("reflection:0,0,0:1,0,0", &group, &error)) << error;
     std::vector<FixedRegion> regions;
-    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:" + std::to_string(0.3 * length), &regions, &error)) << error;
+    EXPECT_TRUE(
+        ParseFixedRegions("slab:0,0,0:1,0,0:" + std::to_string(0.3 * length), &regions, &error))
+        << error;
     MaterialParameters material = config.material;
     material.youngs_modulus *= modulus;
     setup = StaticSetup::Create(mesh, *group, regions, material, nullptr, &error);
@@ -51,7 +53,8 @@ StiffnessOptimizationOptions FastOptions(int iterations) {
 
 // Boundary l2_rel of held-out loads at s.
 std::vector<double> HeldOutAsymmetry(const Cuboid& c, const Eigen::VectorXd& s) {
-  const std::vector<std::string> names = {"random:7", "random:8", "random:9", "down_ends", "outward", "gravity"};
+  const std::vector<std::string> names = {"random:7",  "random:8", "random:9",
+                                          "down_ends", "outward",  "gravity"};
   Eigen::MatrixXd loads(3 * c.mesh.num_nodes(), names.size());
   for (size_t j = 0; j < names.size(); ++j) {
     SymmetricLoad load;
@@ -91,7 +94,8 @@ TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
   const std::vector<double> before = HeldOutAsymmetry(c, Eigen::VectorXd::Ones(c.mesh.num_tets()));
   const std::vector<double> after = HeldOutAsymmetry(c, result.s);
   for (size_t j = 0; j < before.size(); ++j) {
-    EXPECT_LT(after[j], before[j]) << "held-out load " << j << ": " << before[j] << " -> " << after[j];
+    EXPECT_LT(after[j], before[j])
+        << "held-out load " << j << ": " << before[j] << " -> " << after[j];
   }
 }
 
@@ -147,15 +151,17 @@ TEST(OptimizeStiffness, GivesTheSameScalesWhenLengthsAndModulusAreRescaled) {
   const Cuboid base;
   StiffnessOptimizationResult reference;
   ASSERT_TRUE(OptimizeStiffness(*base.setup, options, &reference, &error)) << error;
-  for (const auto& [length, modulus] : std::vector<std::pair<double, double>>{{1000.0, 1.0}, {1.0, 1e6}}) {
+  for (const auto& [length, modulus] :
+       std::vector<std::pair<double, double>>{{1000.0, 1.0}, {1.0, 1e6}}) {
     const Cuboid scaled(length, modulus);
     ASSERT_TRUE(scaled.setup);
     StiffnessOptimizationResult result;
     ASSERT_TRUE(OptimizeStiffness(*scaled.setup, options, &result, &error)) << error;
-    EXPECT_EQ(result.summary.iterations, reference.summary.iterations) << "length x" << length << ", E x" << modulus;
+    EXPECT_EQ(result.summary.iterations, reference.summary.iterations)
+        << "length x" << length << ", E x" << modulus;
     EXPECT_LT((result.s - reference.s).norm(), 1e-6 * reference.s.norm())
-        << "length x" << length << ", E x" << modulus << ": |ds|_inf = "
-        << (result.s - reference.s).lpNorm<Eigen::Infinity>();
+        << "length x" << length << ", E x" << modulus
+        << ": |ds|_inf = " << (result.s - reference.s).lpNorm<Eigen::Infinity>();
   }
 }
 
@@ -175,7 +181,8 @@ TEST(OptimizeStiffness, RejectsInvalidBoundsWithAMessage) {
   const Cuboid c;
   ASSERT_TRUE(c.setup);
   StiffnessOptimizationResult result;
-  for (const auto& [s_min, s_max] : std::vector<std::pair<double, double>>{{0.5, 0.2}, {0.0, 1.0}, {0.01, 0.9}}) {
+  for (const auto& [s_min, s_max] :
+       std::vector<std::pair<double, double>>{{0.5, 0.2}, {0.0, 1.0}, {0.01, 0.9}}) {
     StiffnessOptimizationOptions options = FastOptions(6);
     options.s_min = s_min;
     options.s_max = s_max;

@@ -109,7 +109,8 @@ std::vector<AffineMap> MirrorMaps(const Eigen::Vector3d& point, const Eigen::Vec
   return {AffineMap(), mirror};
 }
 
-std::vector<AffineMap> RotationMaps(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, int n) {
+std::vector<AffineMap> RotationMaps(const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
+                                    int n) {
   std::vector<AffineMap> maps;
   for (int k = 0; k < n; ++k) {
     AffineMap map;

@@ -31,7 +31,8 @@ TetMesh ReplicateMesh(const TetMesh& piece, const std::vector<AffineMap>& maps,
 std::vector<AffineMap> MirrorMaps(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
 
 // The n rotations about the axis through `point` (identity first).
-std::vector<AffineMap> RotationMaps(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, int n);
+std::vector<AffineMap> RotationMaps(const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
+                                    int n);
 
 // Moves every node by a seeded random offset of at most `amplitude` in each coordinate.
 void JitterNodes(TetMesh* mesh, double amplitude, unsigned seed);

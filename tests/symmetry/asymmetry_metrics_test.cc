@@ -34,7 +34,7 @@ AsymmetryOperator TinyOperator() {
 
 TEST(MeasureAsymmetry, GivesTheHandComputedValuesOnATinyOperator) {
   Eigen::VectorXd u(9);
-  u << 0, 0, 2,  0, 1, 0,  0, 0, 0;
+  u << 0, 0, 2, 0, 1, 0, 0, 0, 0;
   // Deviations sqrt(5), 1, 0; largest |u_n| = 2.
   // A = 1 * 5 + 2 * 1 + 3 * 0 = 7; sum w |u|^2 = 1 * 4 + 2 * 1 + 0 = 6.
   const AsymmetryMetrics m = MeasureAsymmetry(TinyOperator(), u, 4);
@@ -75,7 +75,7 @@ TEST(MeasureAsymmetry, IsZeroForAZeroFieldAndScaleInvariant) {
 
 TEST(NodalDeviation, IsTheLargestBlockDeviationPerNode) {
   Eigen::VectorXd u(9);
-  u << 0, 0, 2,  0, 1, 0,  0, 0, 0;
+  u << 0, 0, 2, 0, 1, 0, 0, 0, 0;
   const Eigen::VectorXd d = NodalDeviation(TinyOperator(), u);
   ASSERT_EQ(d.size(), 3);
   EXPECT_DOUBLE_EQ(d[0], std::sqrt(5.0));

@@ -36,17 +36,21 @@ struct Fixture {
 
 std::vector<std::unique_ptr<Fixture>> SymmetricByConstruction() {
   std::vector<std::unique_ptr<Fixture>> fixtures;
-  fixtures.push_back(std::make_unique<Fixture>(testing::MirroredHalfBox(),
-                                               std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())));
   fixtures.push_back(std::make_unique<Fixture>(
-      testing::RotatedQuadrantBox(), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4)));
+      testing::MirroredHalfBox(),
+      std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())));
   fixtures.push_back(std::make_unique<Fixture>(
-      testing::RotatedAnnularWedge(5), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)));
-  fixtures.push_back(std::make_unique<Fixture>(testing::TwiceMirroredQuarterBox(),
-                                               std::make_unique<testing::TwoPerpendicularMirrors>()));
+      testing::RotatedQuadrantBox(),
+      std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4)));
+  fixtures.push_back(std::make_unique<Fixture>(
+      testing::RotatedAnnularWedge(5),
+      std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)));
+  fixtures.push_back(std::make_unique<Fixture>(
+      testing::TwiceMirroredQuarterBox(), std::make_unique<testing::TwoPerpendicularMirrors>()));
   fixtures.push_back(std::make_unique<Fixture>(
       testing::TwiceMirroredQuarterBox(),
-      std::make_unique<Dihedral>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2, Eigen::Vector3d::UnitX())));
+      std::make_unique<Dihedral>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2,
+                                 Eigen::Vector3d::UnitX())));
   return fixtures;
 }
 
@@ -102,7 +106,8 @@ TEST(AsymmetryOperator, IsClearlyNonZeroOnFieldsWithoutASymmetricPart) {
     for (SampleSet samples : {SampleSet::kBoundaryNodes, SampleSet::kAllNodes}) {
       const AsymmetryOperator op = f->Build(samples);
       for (unsigned seed = 1; seed <= 3; ++seed) {
-        const Eigen::VectorXd z = SymmetricNodalField(f->mesh, *f->group, seed, /*symmetric_part=*/false);
+        const Eigen::VectorXd z =
+            SymmetricNodalField(f->mesh, *f->group, seed, /*symmetric_part=*/false);
         EXPECT_GT((op.S * z).norm() / z.norm(), 0.1) << f->group->Name();
       }
     }
@@ -139,7 +144,8 @@ TEST(AsymmetryOperator, StacksOneBlockPerSampleAndNonIdentityElement) {
       // Every element appears once per sample.
       std::vector<int> per_element(m, 0);
       for (int b = 0; b < op.num_blocks(); ++b) ++per_element[op.block_element[b]];
-      for (int k = 0; k < m; ++k) EXPECT_EQ(per_element[k], static_cast<int>(op.sample_nodes.size()));
+      for (int k = 0; k < m; ++k)
+        EXPECT_EQ(per_element[k], static_cast<int>(op.sample_nodes.size()));
     }
   }
 }
@@ -180,8 +186,9 @@ TEST(AsymmetryOperator, FixedPointBlocksOnTheMirrorPlaneMeasureExactlyTheNormalC
 }
 
 TEST(AsymmetryOperator, FixedPointBlocksOnARotationAxisMeasureTheOffAxisComponents) {
-  const Fixture f(testing::RotatedQuadrantBox(),
-                  std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4));
+  const Fixture f(
+      testing::RotatedQuadrantBox(),
+      std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4));
   const AsymmetryOperator op = f.Build(SampleSet::kAllNodes);
   const Eigen::VectorXd volume = NodalVolumes(f.mesh);
   int on_axis = 0;
@@ -208,7 +215,8 @@ TEST(AsymmetryOperator, SampleWeightsTimesTheGroupOrderAddUpToTheWholeMeasure) {
     const double area = BoundaryNodeAreas(f->mesh, f->boundary.F).sum();
     EXPECT_NEAR(f->Build(SampleSet::kAllNodes).sample_weights.sum() * order, volume, 1e-12 * volume)
         << f->group->Name();
-    EXPECT_NEAR(f->Build(SampleSet::kBoundaryNodes).sample_weights.sum() * order, area, 1e-12 * area)
+    EXPECT_NEAR(f->Build(SampleSet::kBoundaryNodes).sample_weights.sum() * order, area,
+                1e-12 * area)
         << f->group->Name();
   }
   // On an asymmetric mesh, approximately.
@@ -226,9 +234,11 @@ TEST(AsymmetryOperator, SamplesOnlyNodesOfTheFundamentalDomain) {
   for (const auto& f : SymmetricByConstruction()) {
     const AsymmetryOperator op = f->Build(SampleSet::kAllNodes);
     const Eigen::Vector3d lo = f->mesh.V.colwise().minCoeff(), hi = f->mesh.V.colwise().maxCoeff();
-    const FundamentalDomain domain(*f->group, GroupCentre(*f->group, 0.5 * (lo + hi)), (hi - lo).norm());
+    const FundamentalDomain domain(*f->group, GroupCentre(*f->group, 0.5 * (lo + hi)),
+                                   (hi - lo).norm());
     int in_domain = 0;
-    for (int n = 0; n < f->mesh.num_nodes(); ++n) in_domain += domain.Contains(f->mesh.V.row(n).transpose());
+    for (int n = 0; n < f->mesh.num_nodes(); ++n)
+      in_domain += domain.Contains(f->mesh.V.row(n).transpose());
     EXPECT_EQ(static_cast<int>(op.sample_nodes.size()), in_domain);
     for (int n : op.sample_nodes) EXPECT_TRUE(domain.Contains(f->mesh.V.row(n).transpose()));
   }

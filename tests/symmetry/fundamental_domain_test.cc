@@ -4,8 +4,8 @@
 #include <optional>
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "symmat/symmetry/builtin_groups.h"
 #include "tests/symmetry/symmetric_meshes.h"

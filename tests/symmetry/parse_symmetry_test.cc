@@ -1,7 +1,7 @@
 #include "symmat/symmetry/parse_symmetry.h"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cstdlib>
 
@@ -50,7 +50,9 @@ TEST(ParseSymmetry, ReadsACyclicGroupOfEachOrder) {
     ASSERT_EQ(elements.size(), static_cast<size_t>(n - 1));
     // The first element turns e_x by 2 pi / n about z.
     EXPECT_LT((elements[0].T * Eigen::Vector3d::UnitX() -
-               Eigen::Vector3d(std::cos(2 * M_PI / n), std::sin(2 * M_PI / n), 0)).norm(), 1e-14);
+               Eigen::Vector3d(std::cos(2 * M_PI / n), std::sin(2 * M_PI / n), 0))
+                  .norm(),
+              1e-14);
     EXPECT_LT((elements[0].Apply({0, 0, 5}) - Eigen::Vector3d(0, 0, 5)).norm(), 1e-14);
   }
 }
@@ -129,10 +131,12 @@ TEST(ParseSymmetry, AHugeButFiniteNormalStillGivesAProperMirror) {
       {
         std::unique_ptr<SymmetryGroup> group;
         std::string error;
-        if (!ParseSymmetry("reflection:0,0,0:1e200,0,0", &group, &error)) std::exit(error.empty() ? 3 : 0);
+        if (!ParseSymmetry("reflection:0,0,0:1e200,0,0", &group, &error))
+          std::exit(error.empty() ? 3 : 0);
         const std::vector<Isometry> elements = group->NonIdentityElements();
-        const bool mirror = elements.size() == 1 &&
-                            (elements[0].Apply({1, 0, 0}) - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12;
+        const bool mirror =
+            elements.size() == 1 &&
+            (elements[0].Apply({1, 0, 0}) - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12;
         std::exit(mirror ? 0 : 4);
       },
       ::testing::ExitedWithCode(0), "");

@@ -10,7 +10,8 @@
 namespace symmat {
 namespace {
 
-Eigen::Vector3d Interpolate(const TetMesh& mesh, const PointLocation& at, const Eigen::MatrixX3d& field) {
+Eigen::Vector3d Interpolate(const TetMesh& mesh, const PointLocation& at,
+                            const Eigen::MatrixX3d& field) {
   Eigen::Vector3d value = Eigen::Vector3d::Zero();
   for (int j = 0; j < 4; ++j) value += at.weights[j] * field.row(at.nodes[j]).transpose();
   return value;
@@ -41,13 +42,15 @@ int CompareWithBruteForce(const TetMesh& mesh, int num_points, unsigned seed) {
     EXPECT_NEAR(fast.weights.sum(), 1.0, 1e-12);
     if (fast.element != slow.element || fast.inside != slow.inside) {
       EXPECT_LT((Interpolate(mesh, fast, field) - Interpolate(mesh, slow, field)).norm(), 1e-12)
-          << "different elements " << fast.element << " and " << slow.element << " at " << y.transpose();
+          << "different elements " << fast.element << " and " << slow.element << " at "
+          << y.transpose();
     } else {
       EXPECT_LT((fast.weights - slow.weights).norm(), 1e-12);
     }
     EXPECT_NEAR(fast.distance, slow.distance, 1e-12 * size);
     Eigen::Vector3d reconstructed = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 4; ++j) reconstructed += fast.weights[j] * mesh.V.row(fast.nodes[j]).transpose();
+    for (int j = 0; j < 4; ++j)
+      reconstructed += fast.weights[j] * mesh.V.row(fast.nodes[j]).transpose();
     if (fast.inside) {
       ++inside;
       EXPECT_EQ(fast.distance, 0.0);

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/scene/evaluate_loads.h"

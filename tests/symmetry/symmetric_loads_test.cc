@@ -34,7 +34,8 @@ TEST(MakeSymmetricLoad, RejectsAnUnknownName) {
 TEST(MakeSymmetricLoad, RejectsARandomLoadWithoutAValidSeed) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
-  for (const std::string name : {"random:", "random:x", "random:-1", "random:1.5", "random:1234567890"}) {
+  for (const std::string name :
+       {"random:", "random:x", "random:-1", "random:1.5", "random:1234567890"}) {
     EXPECT_TRUE(HasText(LoadError(name, mesh, mirror), "random:SEED")) << name;
   }
 }
@@ -44,7 +45,8 @@ TEST(MakeSymmetricLoad, RejectsSpinForAReflection) {
   const std::string error = LoadError("spin", mesh, Reflection({0, 0, 0}, {1, 0, 0}));
   EXPECT_TRUE(HasText(error, "spin")) << error;
   // Two mirrors have an axis, but spin is antisymmetric under either mirror.
-  const std::string error2 = LoadError("spin", testing::TwiceMirroredQuarterBox(), testing::TwoPerpendicularMirrors());
+  const std::string error2 =
+      LoadError("spin", testing::TwiceMirroredQuarterBox(), testing::TwoPerpendicularMirrors());
   EXPECT_TRUE(HasText(error2, "not symmetric")) << error2;
 }
 
@@ -53,15 +55,17 @@ TEST(MakeSymmetricLoad, RejectsGravityAlongAMirrorNormal) {
   const std::string error = LoadError("gravity", mesh, Reflection({0, 0, 0}, {0, 0, 1}));
   EXPECT_TRUE(HasText(error, "'gravity' is not symmetric")) << error;
   // Nor about a rotation axis that is not vertical.
-  EXPECT_TRUE(HasText(LoadError("gravity", mesh, CyclicRotation({0, 0, 0}, {1, 0, 0}, 3)), "not symmetric"));
+  EXPECT_TRUE(HasText(LoadError("gravity", mesh, CyclicRotation({0, 0, 0}, {1, 0, 0}, 3)),
+                      "not symmetric"));
 }
 
 TEST(SymmetricLoadNames, ListsTheLoadsEachGroupAllows) {
   const TetMesh box = testing::MirroredHalfBox();
   EXPECT_EQ(SymmetricLoadNames(box, Reflection({0, 0, 0}, {1, 0, 0})),
             (std::vector<std::string>{"gravity", "down_ends", "outward"}));
-  EXPECT_EQ(SymmetricLoadNames(testing::RotatedAnnularWedge(5), CyclicRotation({0, 0, 0}, {0, 0, 1}, 5)),
-            (std::vector<std::string>{"gravity", "down_ends", "outward", "spin"}));
+  EXPECT_EQ(
+      SymmetricLoadNames(testing::RotatedAnnularWedge(5), CyclicRotation({0, 0, 0}, {0, 0, 1}, 5)),
+      (std::vector<std::string>{"gravity", "down_ends", "outward", "spin"}));
 }
 
 TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
@@ -70,23 +74,38 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
     std::unique_ptr<SymmetryGroup> group;
   };
   std::vector<Case> cases;
-  cases.push_back({testing::MirroredHalfBox(), std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
-  cases.push_back({testing::RotatedQuadrantBox(), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4)});
-  cases.push_back({testing::RotatedAnnularWedge(5), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
-  cases.push_back({testing::TwiceMirroredQuarterBox(), std::make_unique<testing::TwoPerpendicularMirrors>()});
-  cases.push_back({testing::TwiceMirroredQuarterBox(), std::make_unique<Dihedral>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2, Eigen::Vector3d::UnitX())});
-  cases.push_back({testing::ReadSceneMesh("cuboid_1k.msh"), std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
-  cases.push_back({testing::ReadSceneMesh("fan5_3k.msh"), std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
+  cases.push_back(
+      {testing::MirroredHalfBox(),
+       std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
+  cases.push_back(
+      {testing::RotatedQuadrantBox(),
+       std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4)});
+  cases.push_back(
+      {testing::RotatedAnnularWedge(5),
+       std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
+  cases.push_back(
+      {testing::TwiceMirroredQuarterBox(), std::make_unique<testing::TwoPerpendicularMirrors>()});
+  cases.push_back({testing::TwiceMirroredQuarterBox(),
+                   std::make_unique<Dihedral>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2,
+                                              Eigen::Vector3d::UnitX())});
+  cases.push_back(
+      {testing::ReadSceneMesh("cuboid_1k.msh"),
+       std::make_unique<Reflection>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX())});
+  cases.push_back(
+      {testing::ReadSceneMesh("fan5_3k.msh"),
+       std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
   // Off-origin geometry: a mirror plane x = 3 with an oblique normal on a shifted mesh.
   {
     TetMesh shifted = testing::MirroredHalfBox();
     shifted.V.rowwise() += Eigen::RowVector3d(3, 1, -2);
-    cases.push_back({shifted, std::make_unique<Reflection>(Eigen::Vector3d(3, 1, -2), Eigen::Vector3d::UnitX())});
+    cases.push_back({shifted, std::make_unique<Reflection>(Eigen::Vector3d(3, 1, -2),
+                                                           Eigen::Vector3d::UnitX())});
   }
   for (const Case& c : cases) {
     std::vector<std::string> names = SymmetricLoadNames(c.mesh, *c.group);
     EXPECT_GE(names.size(), 2u) << c.group->Name();
-    for (const char* random : {"random:0", "random:1", "random:42", "random:999999999", "bump:4", "tip:5"}) {
+    for (const char* random :
+         {"random:0", "random:1", "random:42", "random:999999999", "bump:4", "tip:5"}) {
       names.push_back(random);
     }
     const std::vector<std::string> bands = BandLoadNames(c.mesh, *c.group);
@@ -97,7 +116,8 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
       std::string error;
       ASSERT_TRUE(MakeSymmetricLoad(name, c.mesh, *c.group, &load, &error)) << error;
       EXPECT_EQ(load.name, name);
-      EXPECT_LT(LoadSymmetryDefect(c.mesh, *c.group, load.density), 1e-12) << c.group->Name() << " " << name;
+      EXPECT_LT(LoadSymmetryDefect(c.mesh, *c.group, load.density), 1e-12)
+          << c.group->Name() << " " << name;
       // Not trivially zero.
       const Eigen::VectorXd f = DiscretizeLoad(c.mesh, load.density, NodalVolumes(c.mesh));
       EXPECT_GT(f.norm(), 0) << name;
@@ -109,9 +129,13 @@ TEST(LoadSymmetryDefect, DetectsAnAsymmetricDensity) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
   // A uniform push along the mirror normal is antisymmetric: defect 2.
-  EXPECT_NEAR(LoadSymmetryDefect(mesh, mirror, [](const Eigen::Vector3d&) { return Eigen::Vector3d(1, 0, 0); }),
+  EXPECT_NEAR(LoadSymmetryDefect(mesh, mirror,
+                                 [](const Eigen::Vector3d&) { return Eigen::Vector3d(1, 0, 0); }),
               2.0, 1e-12);
-  EXPECT_GT(LoadSymmetryDefect(mesh, mirror, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, 0, x.x()); }), 0.5);
+  EXPECT_GT(
+      LoadSymmetryDefect(mesh, mirror,
+                         [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, 0, x.x()); }),
+      0.5);
 }
 
 TEST(MakeSymmetricLoad, GivesTheSameRandomLoadForTheSameSeedAndADifferentOneForAnother) {
@@ -133,7 +157,8 @@ TEST(MakeSymmetricLoad, GivesTheSameRandomLoadForTheSameSeedAndADifferentOneForA
 TEST(DiscretizeLoad, MultipliesTheDensityByTheNodalVolume) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Eigen::VectorXd volumes = NodalVolumes(mesh);
-  const Eigen::VectorXd f = DiscretizeLoad(mesh, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x.x(), 2, 0); }, volumes);
+  const Eigen::VectorXd f = DiscretizeLoad(
+      mesh, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(x.x(), 2, 0); }, volumes);
   ASSERT_EQ(f.size(), 3 * mesh.num_nodes());
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     EXPECT_DOUBLE_EQ(f[3 * n], mesh.V(n, 0) * volumes[n]);
@@ -141,7 +166,8 @@ TEST(DiscretizeLoad, MultipliesTheDensityByTheNodalVolume) {
     EXPECT_EQ(f[3 * n + 2], 0.0);
   }
   // A uniform density gives the total volume as the total force.
-  const Eigen::VectorXd g = DiscretizeLoad(mesh, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, -1); }, volumes);
+  const Eigen::VectorXd g = DiscretizeLoad(
+      mesh, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, -1); }, volumes);
   EXPECT_NEAR(g.sum(), -TetVolumes(mesh).sum(), 1e-12);
 }
 
@@ -151,13 +177,15 @@ TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOn
   const Eigen::VectorXd volumes = NodalVolumes(mesh);
   Eigen::MatrixXd loads;
   std::string error;
-  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3"}, mesh, mirror, volumes, &loads, &error)) << error;
+  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3"}, mesh, mirror, volumes, &loads, &error))
+      << error;
   ASSERT_EQ(loads.rows(), 3 * mesh.num_nodes());
   ASSERT_EQ(loads.cols(), 2);
   SymmetricLoad random3;
   ASSERT_TRUE(MakeSymmetricLoad("random:3", mesh, mirror, &random3, &error));
   EXPECT_EQ(loads.col(1), DiscretizeLoad(mesh, random3.density, volumes));
-  EXPECT_FALSE(DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, &loads, &error));
+  EXPECT_FALSE(
+      DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, &loads, &error));
   EXPECT_TRUE(HasText(error, "spin")) << error;
 }
 
@@ -185,7 +213,8 @@ TEST(MakeSymmetricLoad, CentresTipLoadsInTheOuterQuarter) {
   for (unsigned seed = 0; seed < 12; ++seed) {
     SymmetricLoad load;
     std::string error;
-    ASSERT_TRUE(MakeSymmetricLoad("tip:" + std::to_string(seed), mesh, mirror, &load, &error)) << error;
+    ASSERT_TRUE(MakeSymmetricLoad("tip:" + std::to_string(seed), mesh, mirror, &load, &error))
+        << error;
     // The largest nodal density sits at a node in the outer quarter (the bump's centre).
     int peak = 0;
     double largest = 0;
@@ -209,14 +238,16 @@ TEST(MakeSymmetricLoad, PutsEachBandAtItsDistanceInItsDirection) {
   for (unsigned k = 0; k < 9; ++k) {
     SymmetricLoad load;
     std::string error;
-    ASSERT_TRUE(MakeSymmetricLoad("band:" + std::to_string(k), mesh, mirror, &load, &error)) << error;
+    ASSERT_TRUE(MakeSymmetricLoad("band:" + std::to_string(k), mesh, mirror, &load, &error))
+        << error;
     const double centre = d_max * (1.0 + 2.0 * (k / 3)) / 6.0;
     const Eigen::Vector3d at_centre = load.density({centre, 0, 0});
     EXPECT_NEAR(at_centre.norm(), 1.0, 1e-12) << k;
     EXPECT_NEAR(load.density({centre + d_max / 6.0, 0, 0}).norm(), std::exp(-0.5), 1e-12) << k;
     // radial: away from the plane; axial: -z (in the plane); tangential: in the plane across it.
-    const Eigen::Vector3d expected = k % 3 == 0 ? Eigen::Vector3d::UnitX() : k % 3 == 1 ? Eigen::Vector3d(0, 0, -1)
-                                                                                       : Eigen::Vector3d(0, 1, 0);
+    const Eigen::Vector3d expected = k % 3 == 0   ? Eigen::Vector3d::UnitX()
+                                     : k % 3 == 1 ? Eigen::Vector3d(0, 0, -1)
+                                                  : Eigen::Vector3d(0, 1, 0);
     EXPECT_NEAR(std::abs(at_centre.dot(expected)), 1.0, 1e-12) << k;
   }
   SymmetricLoad load;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "symmat/io/read_mesh.h"
 #include "symmat/mesh/tet_mesh.h"

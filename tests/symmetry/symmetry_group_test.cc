@@ -2,9 +2,9 @@
 
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
-#include <gtest/gtest.h>
 
 #include "symmat/symmetry/builtin_groups.h"
 #include "tests/symmetry/symmetric_meshes.h"
@@ -41,7 +41,8 @@ TEST(Isometry, ApplyInverseUndoesApplyForRotationsAndReflections) {
       const Eigen::Vector3d x(normal(rng), normal(rng), normal(rng));
       EXPECT_LT((g.ApplyInverse(g.Apply(x)) - x).norm(), 1e-13 * (1 + x.norm() + g.t.norm()));
       EXPECT_LT((g.Apply(g.ApplyInverse(x)) - x).norm(), 1e-13 * (1 + x.norm() + g.t.norm()));
-      EXPECT_LT((g.Inverse().Apply(x) - g.ApplyInverse(x)).norm(), 1e-13 * (1 + x.norm() + g.t.norm()));
+      EXPECT_LT((g.Inverse().Apply(x) - g.ApplyInverse(x)).norm(),
+                1e-13 * (1 + x.norm() + g.t.norm()));
     }
   }
 }
@@ -91,14 +92,14 @@ TEST(ValidateSymmetryGroup, RejectsAnElementListedTwice) {
 TEST(ValidateSymmetryGroup, RejectsASetThatIsNotClosedUnderComposition) {
   // A quarter turn alone: its square, the half turn, is missing.
   std::string error;
-  EXPECT_FALSE(ValidateSymmetryGroup(ListedGroup({RotationIsometry({0, 0, 0}, {0, 0, 1}, M_PI / 2)}),
-                                     1.0, &error));
+  EXPECT_FALSE(ValidateSymmetryGroup(
+      ListedGroup({RotationIsometry({0, 0, 0}, {0, 0, 1}, M_PI / 2)}), 1.0, &error));
   EXPECT_TRUE(HasText(error, "not closed")) << error;
   // Two mirrors without their product.
   error.clear();
   EXPECT_FALSE(ValidateSymmetryGroup(
-      ListedGroup({MirrorIsometry({0, 0, 0}, {1, 0, 0}), MirrorIsometry({0, 0, 0}, {0, 1, 0})}), 1.0,
-      &error));
+      ListedGroup({MirrorIsometry({0, 0, 0}, {1, 0, 0}), MirrorIsometry({0, 0, 0}, {0, 1, 0})}),
+      1.0, &error));
   EXPECT_TRUE(HasText(error, "not closed")) << error;
 }
 
@@ -115,7 +116,8 @@ TEST(ValidateSymmetryGroup, ComparesTranslationsRelativeToTheLengthScale) {
   // Two mirrors about parallel planes 1e-3 apart generate a translation: not a finite group,
   // and not closed when the length scale is small enough to tell them apart.
   std::string error;
-  const ListedGroup parallel({MirrorIsometry({0, 0, 0}, {1, 0, 0}), MirrorIsometry({1e-3, 0, 0}, {1, 0, 0})});
+  const ListedGroup parallel(
+      {MirrorIsometry({0, 0, 0}, {1, 0, 0}), MirrorIsometry({1e-3, 0, 0}, {1, 0, 0})});
   EXPECT_FALSE(ValidateSymmetryGroup(parallel, 1.0, &error));
   EXPECT_TRUE(HasText(error, "not closed")) << error;
 }
@@ -125,7 +127,8 @@ TEST(GroupCentre, IsFixedByEveryElementOfEachGroup) {
   std::vector<std::unique_ptr<SymmetryGroup>> groups;
   groups.push_back(std::make_unique<Reflection>(p, Eigen::Vector3d(1, 2, -0.5)));
   groups.push_back(std::make_unique<CyclicRotation>(p, Eigen::Vector3d(0.2, -0.1, 1), 5));
-  groups.push_back(std::make_unique<Dihedral>(p, Eigen::Vector3d(0, 0, 1), 3, Eigen::Vector3d(1, 0, 0)));
+  groups.push_back(
+      std::make_unique<Dihedral>(p, Eigen::Vector3d(0, 0, 1), 3, Eigen::Vector3d(1, 0, 0)));
   groups.push_back(std::make_unique<TwoPerpendicularMirrors>());
   for (const auto& group : groups) {
     const Eigen::Vector3d c = GroupCentre(*group, reference);
