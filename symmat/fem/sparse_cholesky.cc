@@ -95,6 +95,19 @@ struct SparseCholesky::Impl {
   cholmod_common common;
   // Workspace of the second thread of Solve(); the factor lives in common.
   cholmod_common solve_common;
+  // Per half of Solve(): its solution and cholmod_solve2's workspaces, kept between calls so that
+  // a solve allocates (and the kernel zeroes) no pages once the sizes have been seen.
+  struct SolveBuffers {
+    cholmod_dense* x = nullptr;
+    cholmod_dense* y = nullptr;
+    cholmod_dense* e = nullptr;
+    void Free(cholmod_common* c) {
+      for (cholmod_dense** d : {&x, &y, &e}) {
+        if (*d != nullptr) cholmod_free_dense(d, c);
+      }
+    }
+  };
+  SolveBuffers buffers[2];
   cholmod_factor* factor = nullptr;
   int n = -1;
   int64_t nnz = -1;
@@ -137,6 +150,8 @@ SparseCholesky::SparseCholesky(const Options& options) : impl_(new Impl) {
 
 SparseCholesky::~SparseCholesky() {
   impl_->FreeFactor();
+  impl_->buffers[0].Free(&impl_->common);
+  impl_->buffers[1].Free(&impl_->solve_common);
   cholmod_finish(&impl_->solve_common);
   cholmod_finish(&impl_->common);
 }
@@ -214,14 +229,16 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
     ScopedMessageSink sink(&messages[part]);
     ScopedSerialOpenMp serial;
     cholmod_dense b = ViewColumns(B, first, last - first);
-    cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, commons[part]);
-    ok[part] = x != nullptr && commons[part]->status >= CHOLMOD_OK;
+    Impl::SolveBuffers& buffers = impl_->buffers[part];
+    ok[part] = cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &buffers.x, nullptr,
+                              &buffers.y, &buffers.e, commons[part]) &&
+               commons[part]->status >= CHOLMOD_OK;
     if (ok[part]) {
+      const cholmod_dense& x = *buffers.x;
       X->middleCols(first, last - first) =
           Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-              static_cast<const double*>(x->x), B.rows(), last - first, Eigen::OuterStride<>(x->d));
+              static_cast<const double*>(x.x), B.rows(), last - first, Eigen::OuterStride<>(x.d));
     }
-    if (x != nullptr) cholmod_free_dense(&x, commons[part]);
   }
   for (int part = 0; part < parts; ++part) {
     if (!ok[part]) {

@@ -121,6 +121,43 @@ TEST(SparseCholesky, ManyRightHandSidesGiveTheSameResultOnOneThreadOrTwo) {
   EXPECT_LT(RelativeError(X2, dense.llt().solve(B)), 1e-10);
 }
 
+// Solve() keeps its buffers between calls; other column counts, and a matrix of another size
+// analyzed on the same object, resize them without changing any result.
+TEST(SparseCholesky, GivesTheSameSolutionsWhateverTheSolvesBeforeIt) {
+  const SmallProblem problem = MakeSmallProblem(8);
+  std::srand(12);
+  const Eigen::MatrixXd B21 = Eigen::MatrixXd::Random(problem.K.rows(), 21);
+  const Eigen::MatrixXd B3 = Eigen::MatrixXd::Random(problem.K.rows(), 3);
+  std::string error;
+  Eigen::MatrixXd fresh21, fresh3;
+  {
+    SparseCholesky cholesky;
+    ASSERT_TRUE(cholesky.Analyze(problem.K, &error) && cholesky.Factorize(problem.K, &error))
+        << error;
+    ASSERT_TRUE(cholesky.Solve(B21, &fresh21, &error)) << error;
+  }
+  {
+    SparseCholesky cholesky;
+    ASSERT_TRUE(cholesky.Analyze(problem.K, &error) && cholesky.Factorize(problem.K, &error))
+        << error;
+    ASSERT_TRUE(cholesky.Solve(B3, &fresh3, &error)) << error;
+  }
+  SparseCholesky cholesky;
+  // First a smaller system on the same object.
+  const Eigen::SparseMatrix<double> small = problem.K.topLeftCorner(40, 40);
+  ASSERT_TRUE(cholesky.Analyze(small, &error) && cholesky.Factorize(small, &error)) << error;
+  Eigen::MatrixXd X;
+  ASSERT_TRUE(cholesky.Solve(Eigen::MatrixXd::Ones(40, 30), &X, &error)) << error;
+  ASSERT_TRUE(cholesky.Analyze(problem.K, &error) && cholesky.Factorize(problem.K, &error))
+      << error;
+  for (int round = 0; round < 2; ++round) {
+    ASSERT_TRUE(cholesky.Solve(B3, &X, &error)) << error;
+    EXPECT_EQ(X, fresh3);
+    ASSERT_TRUE(cholesky.Solve(B21, &X, &error)) << error;
+    EXPECT_EQ(X, fresh21);
+  }
+}
+
 TEST(SparseCholesky, SimplicialAndCholmodsOwnOrderingSolveLikeDenseLLT) {
   SparseCholesky::Options options;
   options.supernodal = false;
