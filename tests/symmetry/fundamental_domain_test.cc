@@ -97,6 +97,13 @@ TEST(FundamentalDomain, LiesWhereMethodSaysForTheBuiltInGroups) {
   const FundamentalDomain fifth(c5, GroupCentre(c5, Eigen::Vector3d::Zero()), 4.0);
   for (double theta : {2.0, 70.0}) EXPECT_TRUE(fifth.Contains(at(tilted, reference, theta)));
   for (double theta : {-2.0, 74.0}) EXPECT_FALSE(fifth.Contains(at(tilted, reference, theta)));
+  // C_40: a sector of 9 degrees, still where METHOD.md puts it.
+  const CyclicRotation c40(p, z, 40);
+  const FundamentalDomain thin(c40, GroupCentre(c40, Eigen::Vector3d::Zero()), 4.0);
+  for (double theta : {0.5, 4.5, 8.5})
+    EXPECT_TRUE(thin.Contains(at(z, Eigen::Vector3d::UnitX(), theta)));
+  for (double theta : {-0.5, 9.5})
+    EXPECT_FALSE(thin.Contains(at(z, Eigen::Vector3d::UnitX(), theta)));
   // D_3 about z with the mirror of normal e_x: [0, 60] degrees from a x m = e_y.
   const Dihedral d3(p, z, 3, Eigen::Vector3d::UnitX());
   const FundamentalDomain sixth(d3, GroupCentre(d3, Eigen::Vector3d::Zero()), 4.0);
