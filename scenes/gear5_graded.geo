@@ -7,7 +7,9 @@
 // Arm: box from 0.2 to 1.5 along the radius, 0.4 wide, 0.2 thick, centered at z = 0; the hole
 // is a cylinder of radius 0.09 through the arm at radius 1.15.
 // Added in session 4 as a scene no option had been tuned on; its first results are in
-// BUILD_NOTES.md ("Scenes added untuned").
+// BUILD_NOTES.md ("Scenes added untuned"). The part is also mirror-symmetric about y = 0:
+// gear5_dihedral_5k.json uses the same mesh with the dihedral group
+// "dihedral:0,0,0:0,0,1:5:0,1,0" (spin is not symmetric under it).
 // Unstructured linear tetrahedra, the mesh itself is NOT symmetric.
 // Regenerate: gmsh -3 -nt 1 -setnumber h <h> gear5_graded.geo -o <out>.msh
 //             (see scripts/generate_scenes.sh for the committed h)
