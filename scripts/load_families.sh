@@ -13,20 +13,10 @@ scenes=("$@")
 bin=build/bin/symmat_optimize
 [ -x "$bin" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
 mkdir -p "$out"
-# The loads of scene $1: a dihedral group has mirrors through its axis, so it has no symmetric
-# tangential band (band:2, 5, 8; BandLoadNames in symmetric_loads.h).
-scene_loads() {
-  python3 - "scenes/$1.json" <<'PY'
-import json, sys
-dihedral = json.load(open(sys.argv[1]))["symmetry"].startswith("dihedral")
-bands = [k for k in range(9) if not (dihedral and k % 3 == 2)]
-print(",".join(["band:%d" % k for k in bands] + ["bump:%d" % k for k in range(1001, 1011)] +
-               ["tip:%d" % k for k in range(1001, 1011)]))
-PY
-}
+# band:all: the bands symmetric under the scene's group (a dihedral group has no tangential one).
+loads=$(python3 -c "print(','.join(['band:all'] + ['bump:%d' % k for k in range(1001, 1011)] + ['tip:%d' % k for k in range(1001, 1011)]))")
 for s in "${scenes[@]}"; do
   echo "== $s" >&2
-  loads=$(scene_loads "$s")
   "$bin" --scene="scenes/$s.json" --progress=false --load="$loads" --num_held_out=0 --report="$out/$s.json" \
     > "$out/$s.log" 2>&1 || { echo "symmat_optimize failed on $s, see $out/$s.log" >&2; exit 1; }
 done

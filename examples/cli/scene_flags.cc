@@ -38,9 +38,9 @@ DEFINE_double(density, 1.0, "Mass density (lumped mass).");
 DEFINE_string(
     load, "scene",
     "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, "
-    "bump:SEED, "
-    "tip:SEED, band:K (symmat/symmetry/symmetric_loads.h); "
-    "'all' for every named load symmetric under the group; 'scene' for the scene's loads.");
+    "bump:SEED, tip:SEED, band:K (symmat/symmetry/symmetric_loads.h), band:all (the bands "
+    "symmetric under the group); 'all' for every named load symmetric under the group; 'scene' "
+    "for the scene's loads.");
 DEFINE_string(material, "",
               ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
@@ -234,7 +234,12 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
     std::stringstream list(flag);
     std::string name;
     while (std::getline(list, name, ',')) {
-      if (!name.empty()) names->push_back(name);
+      if (name == "band:all") {
+        const std::vector<std::string> bands = BandLoadNames(scene.mesh, *scene.group);
+        names->insert(names->end(), bands.begin(), bands.end());
+      } else if (!name.empty()) {
+        names->push_back(name);
+      }
     }
   }
   if (names->empty()) {

@@ -462,6 +462,20 @@ TEST_F(CliTest, AMaterialWithANonPositiveScaleIsRejectedNamingTheElement) {
                 {"--material", "m.vtu", "element 2"});
 }
 
+TEST_F(CliTest, BandAllNamesTheBandsSymmetricUnderTheGroup) {
+  // D5 has mirrors through its axis, so no tangential band (band:2, 5, 8) is symmetric under it.
+  const RunResult r = RunProgram(
+      kEval, "--scene=" + Quote(kScenes + "/gear5_dihedral_5k.json") + " --load=band:all,random:3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* band :
+       {"band:0 ", "band:1 ", "band:3 ", "band:4 ", "band:6 ", "band:7 ", "random:3 "}) {
+    EXPECT_NE(r.output.find(band), std::string::npos) << band << "\n" << r.output;
+  }
+  for (const char* band : {"band:2 ", "band:5 ", "band:8 "}) {
+    EXPECT_EQ(r.output.find(band), std::string::npos) << band << "\n" << r.output;
+  }
+}
+
 // --- Determinism of the whole program. ----------------------------------------------------------
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {
