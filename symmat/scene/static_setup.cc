@@ -198,20 +198,16 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   }
   setup->nodal_volumes_ = NodalVolumes(mesh);
   setup->tet_volumes_ = TetVolumes(mesh);
-  AsymmetryOperatorOptions options;
-  options.samples = SampleSet::kBoundaryNodes;
-  setup->boundary_operator_ =
-      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
-  options.restrict_to_domain = false;
-  setup->all_boundary_operator_ =
-      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
-  options.samples = SampleSet::kAllNodes;
-  options.restrict_to_domain = true;
-  setup->volume_operator_ =
-      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
-  options.restrict_to_domain = false;
-  setup->node_operator_ =
-      BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  auto build = [&](SampleSet samples, bool restrict_to_domain) {
+    AsymmetryOperatorOptions options;
+    options.samples = samples;
+    options.restrict_to_domain = restrict_to_domain;
+    return BuildAsymmetryOperator(mesh, setup->boundary_.F, *setup->locator_, group, options);
+  };
+  setup->boundary_operator_ = build(SampleSet::kBoundaryNodes, true);
+  setup->all_boundary_operator_ = build(SampleSet::kBoundaryNodes, false);
+  setup->volume_operator_ = build(SampleSet::kAllNodes, true);
+  setup->node_operator_ = build(SampleSet::kAllNodes, false);
   return setup;
 }
 
