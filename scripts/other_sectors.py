@@ -64,17 +64,14 @@ def sector_motions(symmetry):
     return {"rotated %d/%d" % (k, n): rotation(2 * math.pi * k / n) for k in range(1, n)}
 
 
-def evaluate(scene_json, loads, material=None):
-    cmd = [os.path.join(BIN, "symmat_eval"), "--scene=" + scene_json, "--load=" + loads]
+def evaluate(scene_json, loads, report, material=None):
+    """l2_rel of each load, from symmat_eval's report."""
+    cmd = [os.path.join(BIN, "symmat_eval"), "--scene=" + scene_json, "--load=" + loads, "--report=" + report]
     if material:
         cmd.append("--material=" + material)
-    output = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    l2_rel = {}
-    for line in output.split("\n"):
-        match = re.match(r"\s+(\S+)\s+mean_rel \S+\s+l2_rel (\S+)", line)
-        if match:
-            l2_rel[match.group(1)] = float(match.group(2))
-    return l2_rel
+    subprocess.run(cmd, capture_output=True, text=True, check=True)
+    with open(report) as f:
+        return {name: entry["l2_rel"] for name, entry in json.load(f)["loads"].items()}
 
 
 def main():
@@ -106,7 +103,9 @@ def main():
             moved_json = os.path.join(out, name + "_moved.json")
             with open(moved_json, "w") as f:
                 json.dump(moved, f)
-            before, after = evaluate(moved_json, loads), evaluate(moved_json, loads, material)
+            report = os.path.join(out, name + "_moved_report.json")
+            before = evaluate(moved_json, loads, report)
+            after = evaluate(moved_json, loads, report, material)
             reduction = {k: before[k] / after[k] for k in before}
             named = " ".join("%s %.2fx" % (k, reduction[k]) for k in scene["loads"])
             print("| %s | %s | %.2fx | %.2fx | %s |" % (name, sector, statistics.median(reduction.values()),
