@@ -9,9 +9,16 @@
 //
 // on the boundary nodes x_i of the fundamental domain (METHOD.md section 8).
 //
+// --reference_mesh=FINE.msh solves the same scene (symmetry, fixed regions, material, loads) with
+// s = 1 on another mesh of the part, typically a finer, exactly symmetric one, and reports per
+// load how far the answer is from it (relative_error) and the floor of the measurement: the
+// l2_rel of the reference answer interpolated at this mesh's nodes
+// (symmat/scene/compare_with_reference.h).
+//
 //   symmat_eval                                 # the built-in cuboid scene
 //   symmat_eval --scene=scenes/cross_2k.json --load=all --output=cross.vtu --report=cross.json
 //   symmat_eval --mesh=part.msh --symmetry=reflection:0,0,0:1,0,0 --fix="slab:0,0,0:1,0,0:0.3"
+//   symmat_eval --scene=S.json --material=M.vtu --reference_mesh=mirrored_fine.mesh
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -21,12 +28,62 @@
 
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
+#include "symmat/io/read_mesh.h"
+#include "symmat/scene/compare_with_reference.h"
+#include "symmat/symmetry/symmetric_loads.h"
+
+DEFINE_string(reference_mesh, "",
+              "Another mesh of the same part (finer, or exactly symmetric): the scene is solved on "
+              "it with s = 1 and each load reports its relative_error against that answer and the "
+              "measurement's floor (l2_rel of the reference answer at this mesh's nodes).");
 
 namespace {
 
 int Fail(const std::string& message) {
   std::fprintf(stderr, "symmat_eval: error: %s\n", message.c_str());
   return 1;
+}
+
+// Solves the scene's loads on --reference_mesh with s = 1 and compares each evaluation with it.
+bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
+                              const std::vector<std::string>& names,
+                              const std::vector<symmat::LoadEvaluation>& evaluations,
+                              std::vector<symmat::ReferenceComparison>* comparisons,
+                              std::string* error) {
+  using namespace symmat;
+  const std::string flag = "--reference_mesh=" + FLAGS_reference_mesh + ": ";
+  TetMesh mesh;
+  std::vector<std::string> notes, warnings;
+  if (!ReadMesh(FLAGS_reference_mesh, &mesh, &notes, error)) {
+    *error = flag + *error;
+    return false;
+  }
+  std::unique_ptr<StaticSetup> setup =
+      StaticSetup::Create(mesh, *scene.group, scene.fixed_regions, scene.config.material, &warnings,
+                          error, scene.config.constraints);
+  if (!setup) {
+    *error = flag + *error;
+    return false;
+  }
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "%swarning: %s\n", flag.c_str(), w.c_str());
+  Eigen::MatrixXd loads, U;
+  if (!DiscretizeNamedLoads(names, mesh, *scene.group, setup->nodal_volumes(), &loads, error) ||
+      !setup->Solve(Eigen::VectorXd::Ones(mesh.num_tets()), loads, &U, error)) {
+    *error = flag + *error;
+    return false;
+  }
+  comparisons->clear();
+  for (size_t j = 0; j < names.size(); ++j) {
+    double distance = 0;
+    const Eigen::VectorXd reference =
+        InterpolateAtNodes(setup->locator(), U.col(j), scene.mesh, &distance);
+    comparisons->push_back(
+        CompareWithReference(*scene.setup, evaluations[j].displacement, reference, distance));
+  }
+  std::printf("reference: %s, %d nodes, %d tets, %d fixed nodes\n", FLAGS_reference_mesh.c_str(),
+              mesh.num_nodes(), mesh.num_tets(), setup->num_fixed_nodes());
+  return true;
 }
 
 }  // namespace
@@ -57,9 +114,29 @@ int main(int argc, char** argv) {
               scene.mesh.num_nodes(), scene.mesh.num_tets(), scene.group->Name().c_str(),
               scene.setup->num_fixed_nodes());
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}, {"material", FLAGS_material}};
+  std::vector<ReferenceComparison> comparisons;
+  if (!FLAGS_reference_mesh.empty()) {
+    if (!CompareWithReferenceMesh(scene, names, evaluations, &comparisons, &error))
+      return Fail(error);
+    report["reference_mesh"] = FLAGS_reference_mesh;
+  }
   for (size_t j = 0; j < names.size(); ++j) {
     cli::PrintEvaluation(names[j], evaluations[j]);
     report["loads"][names[j]] = cli::EvaluationToJson(evaluations[j]);
+    if (comparisons.empty()) continue;
+    const ReferenceComparison& c = comparisons[j];
+    std::printf(
+        "  %-14s against the reference: relative_error %.4e (%.4e after a factor %.4f)  "
+        "floor l2_rel %.4e (all domains %.4e)\n",
+        "", c.relative_error, c.relative_error_scaled, c.best_scale, c.floor.l2_rel,
+        c.floor_all.l2_rel);
+    report["loads"][names[j]]["reference"] = {{"relative_error", c.relative_error},
+                                              {"relative_error_scaled", c.relative_error_scaled},
+                                              {"best_scale", c.best_scale},
+                                              {"l2_rel_floor", c.floor.l2_rel},
+                                              {"l2_rel_all_floor", c.floor_all.l2_rel},
+                                              {"mean_rel_floor", c.floor.mean_rel},
+                                              {"largest_distance", c.largest_distance}};
   }
   if (!FLAGS_output.empty()) {
     if (!cli::WriteResultVtu(FLAGS_output, scene, scene.stiffness_scale, &scene.mass_scale, names,

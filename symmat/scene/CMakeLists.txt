@@ -1,5 +1,6 @@
 # Sources of symmat/scene: scene files and the per-scene static setup.
 target_sources(symmat PRIVATE
+  compare_with_reference.cc
   evaluate_loads.cc
   point_constraints.cc
   scene_config.cc

@@ -476,6 +476,20 @@ TEST_F(CliTest, BandAllNamesTheBandsSymmetricUnderTheGroup) {
   }
 }
 
+TEST_F(CliTest, AReferenceMeshIsComparedAndABrokenOneIsRejectedNamingTheFlagAndLine) {
+  WriteFile(Path("box.mesh"), BoxMedit());
+  WriteFile(Path("fine.mesh"), BoxMedit(8));
+  const RunResult r = RunProgram(
+      kEval, BoxScene("box.mesh") + " --load=all --reference_mesh=" + Quote(Path("fine.mesh")));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("against the reference: relative_error"), std::string::npos) << r.output;
+  WriteFile(Path("bad.mesh"), ReplaceOnce(BoxMedit(), "\n-0.5 -0.25", "\n-0.5 oops"));
+  ExpectFailure(kEval, BoxScene("box.mesh") + " --reference_mesh=" + Quote(Path("bad.mesh")),
+                {"--reference_mesh", "bad.mesh:6:"});
+  ExpectFailure(kEval, BoxScene("box.mesh") + " --reference_mesh=" + Quote(Path("none.mesh")),
+                {"--reference_mesh", "none.mesh"});
+}
+
 // --- Determinism of the whole program. ----------------------------------------------------------
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {

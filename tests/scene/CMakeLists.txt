@@ -1,4 +1,5 @@
 symmat_add_test(test_scene
   scene_config_test.cc
   point_constraints_test.cc
-  static_setup_test.cc)
+  static_setup_test.cc
+  compare_with_reference_test.cc)
