@@ -269,7 +269,9 @@ int main(int argc, char** argv) {
       {"min", result.s.minCoeff()}, {"max", result.s.maxCoeff()}, {"mean", result.s.mean()}};
   // ratio: l2_rel before / after on Omega_1's boundary samples; ratio_all: the same on every
   // boundary node of the mesh (any choice of Omega_1).
-  std::vector<double> ratios, held_out_ratios, ratios_all;
+  // compliance_ratio: f^T u after / f^T u before, how much softer the part answers the load (the
+  // scales only soften, s <= 1; symmat_eval --reference_mesh measures the error this makes).
+  std::vector<double> ratios, held_out_ratios, ratios_all, compliance_ratios;
   std::printf("%-14s %12s %12s %9s   %12s %12s %10s\n", "load", "l2_rel before", "l2_rel after",
               "ratio", "mean_rel bef", "mean_rel aft", "all-domain");
   for (size_t j = 0; j < names.size(); ++j) {
@@ -278,6 +280,9 @@ int main(int argc, char** argv) {
         before[j].all_boundary.l2_rel / std::max(after[j].all_boundary.l2_rel, 1e-300);
     ratios.push_back(ratio);
     ratios_all.push_back(ratio_all);
+    const double compliance_ratio =
+        loads.col(j).dot(after[j].displacement) / loads.col(j).dot(before[j].displacement);
+    compliance_ratios.push_back(compliance_ratio);
     if (j >= num_named) held_out_ratios.push_back(ratio);
     std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(),
                 before[j].boundary.l2_rel, after[j].boundary.l2_rel, ratio,
@@ -288,7 +293,8 @@ int main(int argc, char** argv) {
                                  {"before", cli::EvaluationToJson(before[j])},
                                  {"after", cli::EvaluationToJson(after[j])},
                                  {"l2_rel_reduction", ratio},
-                                 {"l2_rel_all_reduction", ratio_all}};
+                                 {"l2_rel_all_reduction", ratio_all},
+                                 {"compliance_ratio", compliance_ratio}};
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -303,11 +309,15 @@ int main(int argc, char** argv) {
                        {"median_l2_rel_reduction_held_out_random", median(held_out_ratios)},
                        {"worst_l2_rel_reduction", worst},
                        {"median_l2_rel_all_reduction", median(ratios_all)},
-                       {"worst_l2_rel_all_reduction", worst_all}};
+                       {"worst_l2_rel_all_reduction", worst_all},
+                       {"median_compliance_ratio", median(compliance_ratios)}};
   std::printf(
       "median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
-      "on every boundary node: median %.2fx, worst %.2fx\n",
-      median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all);
+      "on every boundary node: median %.2fx, worst %.2fx\n"
+      "compliance f^T u: median %.3f times the unscaled mesh's (--weight_reg trades it against "
+      "the asymmetry)\n",
+      median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all,
+      median(compliance_ratios));
 
   if (!FLAGS_output.empty()) {
     if (!cli::WriteResultVtu(FLAGS_output, scene, result.s, nullptr, names, after, &error)) {

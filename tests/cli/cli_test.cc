@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -488,6 +490,27 @@ TEST_F(CliTest, AReferenceMeshIsComparedAndABrokenOneIsRejectedNamingTheFlagAndL
                 {"--reference_mesh", "bad.mesh:6:"});
   ExpectFailure(kEval, BoxScene("box.mesh") + " --reference_mesh=" + Quote(Path("none.mesh")),
                 {"--reference_mesh", "none.mesh"});
+}
+
+// s <= 1 only softens (K(s) <= K(1)), so no load can be answered more stiffly: f^T u grows.
+TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
+  const RunResult r = RunProgram(
+      kOptimize, Cuboid() +
+                     " --num_forces=8 --num_probe_loads=4 --num_held_out=3 --max_iterations=20 "
+                     "--progress=false --report=" +
+                     Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json report = nlohmann::json::parse(ReadFile(Path("r.json")));
+  ASSERT_EQ(report["loads"].size(), 5u);  // down_ends, outward, random:1001..1003
+  std::vector<double> ratios;
+  for (const auto& [name, load] : report["loads"].items()) {
+    const double ratio = load.at("compliance_ratio").get<double>();
+    EXPECT_GE(ratio, 1 - 1e-12) << name;
+    ratios.push_back(ratio);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_DOUBLE_EQ(report["summary"].at("median_compliance_ratio").get<double>(), ratios[2]);
+  EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
 
 // --- Determinism of the whole program. ----------------------------------------------------------
