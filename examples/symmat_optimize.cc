@@ -314,8 +314,8 @@ int main(int argc, char** argv) {
   std::printf(
       "median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
       "on every boundary node: median %.2fx, worst %.2fx\n"
-      "compliance f^T u: median %.3f times the unscaled mesh's (--weight_reg trades it against "
-      "the asymmetry)\n",
+      "compliance f^T u: median %.3f times the unscaled mesh's (E times that restores the "
+      "unscaled stiffness and leaves every relative asymmetry as it is)\n",
       median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all,
       median(compliance_ratios));
 
