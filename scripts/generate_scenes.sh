@@ -39,6 +39,8 @@ COMMITTED=(
   "bracket_graded_3k  bracket_graded   0.12"
   "star7_tilted_4k    star7_tilted     0.1"
   "bracket_oblique_2k bracket_oblique  0.12"
+  "star2_graded_3k    star2_graded     0.09"
+  "star8_graded_7k    star8_graded     0.09"
 )
 
 # scaling series: h values giving about 1k 3k 12k 50k 100k 200k tets
