@@ -10,7 +10,7 @@
 #   --out DIR      results folder (default benchmarks/results)
 # Environment: SYMMAT_BENCH_BUILD (default build-bench), GMSH (default gmsh), and to rerun a part:
 #   BENCH_FAMILIES   series to run (default "cuboid cross fan")
-#   BENCH_STEPS      steps to run (default "micro table1 mirror dynamic ratio budget analyze")
+#   BENCH_STEPS      steps to run (default "micro table1 mirror accuracy dynamic ratio budget analyze")
 #   BENCH_APPEND=1   keep the Table 1 runs already in WORK (a scene run again replaces its row)
 #   BENCH_ITER_BIG, BENCH_ITER_HUGE   iteration caps above 4k and above BENCH_HUGE tets (20, 10)
 #   BENCH_HUGE       default 150000
@@ -21,7 +21,9 @@
 # meshes above 4k tets are capped at
 # --max_iterations=20, above 150k at 10) -> 5 static solve cost (bm_iteration_ratio
 # --solve_only) and asymmetry of the mirrored meshes (symmat_eval) -> 6 iteration / floor ratio
-# (bm_iteration_ratio); 5b a measured 1-second linear dynamic run (symmat_simulate) per cuboid mesh
+# (bm_iteration_ratio); 5a the error of every cuboid mesh up to 50k tets, unscaled and optimized,
+# against a mirrored mesh of 426k tets (symmat_eval --reference_mesh);
+# 5b a measured 1-second linear dynamic run (symmat_simulate) per cuboid mesh
 # -> 7 held-out asymmetry against an optimization time budget at about 12k
 # tets (--time_limit 5, 10, 20, 40 s and no limit) -> 8 benchmarks/scripts/analyze.py: CSVs, fits,
 # gnuplot PNGs, summary.md.
@@ -47,7 +49,7 @@ done
 PY=/usr/bin/python3
 GMSH=${GMSH:-gmsh}
 FAMILIES=${BENCH_FAMILIES:-cuboid cross fan}
-STEPS=" ${BENCH_STEPS:-micro table1 mirror dynamic ratio budget analyze} "
+STEPS=" ${BENCH_STEPS:-micro table1 mirror accuracy dynamic ratio budget analyze} "
 step() { [[ $STEPS == *" $1 "* ]]; }
 mkdir -p "$WORK/series" "$WORK/mirror" "$WORK/scenes" "$WORK/reports" "$OUT"
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
@@ -164,6 +166,39 @@ step mirror && for scene in "${MIRRORS[@]}"; do
   "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>/dev/null
   echo "$name" >>"$WORK/reports/mirror_runs.txt"
 done
+
+# 5a. Accuracy: the cuboid meshes of up to 50k tets (the reference must be at least 2x finer in h),
+# unscaled and, where step 4 kept it, with the optimized material, against the mirrored mesh at
+# h = 0.035 (426k tets, 2.7 GB, about 25 s a run): relative_error and the measurement's floor.
+ACCURACY_H=0.035
+step accuracy && : >"$WORK/reports/accuracy_runs.txt"
+if step accuracy; then
+  reference="$WORK/mirror/cuboid_mirror_h$ACCURACY_H.mesh"
+  if [[ ! -f $reference ]]; then
+    "$GMSH" -3 -nt 1 -setnumber h "$ACCURACY_H" "$ROOT/benchmarks/scenes/cuboid_half.geo" \
+      -o "$WORK/mirror/cuboid_half_h$ACCURACY_H.msh" >"$WORK/gmsh_half.log" 2>&1
+    "$PY" "$ROOT/benchmarks/scripts/mirror_mesh.py" "$WORK/mirror/cuboid_half_h$ACCURACY_H.msh" "$reference" >&2
+  fi
+  while read -r family scene; do
+    [[ $family == cuboid ]] || continue
+    name=$(basename "$scene" .json)
+    [[ $name == *_h[0-9]* ]] || continue  # a series member, named by its h
+    h=${name##*_h}
+    awk -v h="$h" -v r="$ACCURACY_H" 'BEGIN { exit !(h >= 2 * r) }' || continue
+    for material in "" "$WORK/reports/$name.material.vtu"; do
+      tag=$name.accuracy; flag=()
+      if [[ -n $material ]]; then
+        [[ -f $material ]] || continue
+        tag=$name.accuracy_opt; flag=(--material="$material")
+      fi
+      log "symmat_eval $tag (against $(basename "$reference"))"
+      "$EVAL" --scene="$scene" "${flag[@]}" --load="$LOADS" --reference_mesh="$reference" \
+        --report="$WORK/reports/$tag.json" >"$WORK/reports/$tag.log" 2>&1 ||
+        { log "symmat_eval failed ($tag)"; continue; }
+      echo "$tag" >>"$WORK/reports/accuracy_runs.txt"
+    done
+  done <"$SCENES_TXT"
+fi
 
 # 5b. A 1-second dynamic run (linear implicit Euler, h = 0.01, an impulse of down_ends, then free
 # vibration) on every cuboid mesh, unoptimized and (where step 4 kept it) with the optimized

@@ -350,21 +350,30 @@ def main():
         def number(key):
             return k[key] if isinstance(k.get(key), float) else float("nan")
         return number("wall_seconds"), number("run_l2_rel")
+    def accuracy(tag):
+        """Medians over the random loads of step 5a's relative_error and l2_rel_floor (NaN if absent)."""
+        path = os.path.join(rep, tag + ".json")
+        if not os.path.exists(path):
+            return float("nan"), float("nan")
+        loads = [v["reference"] for k, v in json.load(open(path))["loads"].items() if k.startswith("random:")]
+        return median([r["relative_error"] for r in loads]), median([r["l2_rel_floor"] for r in loads])
     se = []
-    def add_row(kind, scene, tets, static_s, dynamic_tag, median_random, named):
+    def add_row(kind, scene, tets, static_s, dynamic_tag, median_random, named, accuracy_tag=""):
         dyn_s, dyn_l2 = dynamic(dynamic_tag)
+        error, floor = accuracy(accuracy_tag)
         se.append({"kind": kind, "scene": scene, "tets": tets, "static_solve_s": static_s,
                    "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2, "median_l2_rel_random": median_random,
-                   "geomean_l2_rel_named": geomean(list(named.values()))})
+                   "geomean_l2_rel_named": geomean(list(named.values())),
+                   "median_relative_error_random": error, "median_l2_rel_floor_random": floor})
     for r in (r for r in table if r["family"] == "cuboid"):
         static_s = r["factorization_s"] + r["solve1_s"]
         named_b = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
         add_row("refined (s = 1)", r["scene"], r["tets"], static_s, r["scene"] + ".dyn",
-                r["median_l2_rel_random_before"], named_b)
+                r["median_l2_rel_random_before"], named_b, r["scene"] + ".accuracy")
         if r["max_iterations"] > 20:  # the coarse meshes, optimized to convergence (or to the cap of 500 / 50)
             named_a = {k[7:-6]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_after")}
             add_row("optimized", r["scene"], r["tets"], static_s, r["scene"] + ".dynopt",
-                    r["median_l2_rel_random_after"], named_a)
+                    r["median_l2_rel_random_after"], named_a, r["scene"] + ".accuracy_opt")
     mr = os.path.join(rep, "mirror_runs.txt")
     for name in (open(mr).read().split() if os.path.exists(mr) else []):
         ev = json.load(open(os.path.join(rep, name + ".eval.json")))
@@ -374,19 +383,26 @@ def main():
                 k["factorization_seconds"] + k["solve1_seconds"], name + ".dyn", median(rand), named)
     write_csv(os.path.join(out, "speed_error.csv"), se,
               ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_s", "median_l2_rel_random",
-               "geomean_l2_rel_named", "dynamic_run_l2_rel"])
+               "geomean_l2_rel_named", "dynamic_run_l2_rel", "median_relative_error_random",
+               "median_l2_rel_floor_random"])
     md.append("\n## Speed against error (cuboid; asymmetry l2_rel on the boundary samples of Omega_1)\n")
     md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
               "median of 3); static loads: down_ends, outward (geometric mean of the two) and random:1001..1020 "
               "(median). 1 s dynamics = wall time of `symmat_simulate --model=linear --duration=1 "
               "--scenario=impulse` (implicit Euler, h = 0.01, one factorization, 100 steps; mesh reading and "
-              "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run.\n")
-    md.append("| kind | scene | tets | static solve s | 1 s dynamics s | median l2_rel random | geomean l2_rel named | dynamics run l2_rel |")
-    md.append("|---|---|---|---|---|---|---|---|")
+              "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run. "
+              "Error = `symmat_eval --reference_mesh` against the mirrored mesh of 426k tets (meshes with h "
+              "at least twice the reference's): the volume-weighted nodal error of the random loads' "
+              "displacements, and the floor of the measurement (the l2_rel of the reference answer "
+              "interpolated at the mesh's nodes), medians over the random loads.\n")
+    md.append("| kind | scene | tets | static solve s | 1 s dynamics s | median l2_rel random | geomean l2_rel named | dynamics run l2_rel | error vs reference | floor of l2_rel |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in se:
-        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e | %.3e |" % (
+        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e | %.3e | %s | %s |" % (
             r["kind"], r["scene"], r["tets"], r["static_solve_s"], r["dynamic_1s_s"], r["median_l2_rel_random"],
-            r["geomean_l2_rel_named"], r["dynamic_run_l2_rel"]))
+            r["geomean_l2_rel_named"], r["dynamic_run_l2_rel"],
+            "" if math.isnan(r["median_relative_error_random"]) else "%.1f%%" % (100 * r["median_relative_error_random"]),
+            "" if math.isnan(r["median_l2_rel_floor_random"]) else "%.2e" % r["median_l2_rel_floor_random"]))
     refined = [r for r in se if r["kind"].startswith("refined")]
     md.append("")
     answers = []
