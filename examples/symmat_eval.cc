@@ -74,12 +74,21 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
     return false;
   }
   comparisons->clear();
+  double distance = 0;
   for (size_t j = 0; j < names.size(); ++j) {
-    double distance = 0;
     const Eigen::VectorXd reference =
         InterpolateAtNodes(setup->locator(), U.col(j), scene.mesh, &distance);
     comparisons->push_back(
         CompareWithReference(*scene.setup, evaluations[j].displacement, reference, distance));
+  }
+  const double diagonal =
+      (scene.mesh.V.colwise().maxCoeff() - scene.mesh.V.colwise().minCoeff()).norm();
+  if (distance > 0.01 * diagonal) {
+    std::fprintf(
+        stderr,
+        "%swarning: a node of the mesh lies %.3g outside the reference mesh (%.2g%% of the "
+        "bounding-box diagonal): is it a mesh of the same part?\n",
+        flag.c_str(), distance, 100 * distance / diagonal);
   }
   std::printf("reference: %s, %d nodes, %d tets, %d fixed nodes\n", FLAGS_reference_mesh.c_str(),
               mesh.num_nodes(), mesh.num_tets(), setup->num_fixed_nodes());

@@ -478,13 +478,23 @@ TEST_F(CliTest, BandAllNamesTheBandsSymmetricUnderTheGroup) {
   }
 }
 
-TEST_F(CliTest, AReferenceMeshIsComparedAndABrokenOneIsRejectedNamingTheFlagAndLine) {
+TEST_F(CliTest, AReferenceMeshIsComparedAnotherPartIsWarnedOfAndABrokenOneRejected) {
   WriteFile(Path("box.mesh"), BoxMedit());
   WriteFile(Path("fine.mesh"), BoxMedit(8));
   const RunResult r = RunProgram(
       kEval, BoxScene("box.mesh") + " --load=all --reference_mesh=" + Quote(Path("fine.mesh")));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("against the reference: relative_error"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  // A shorter box is not a mesh of the same part: the run goes on, with a warning.
+  std::string shorter = BoxMedit(8);
+  for (size_t at = shorter.find("\n-1 "); at != std::string::npos; at = shorter.find("\n-1 "))
+    shorter.replace(at, 4, "\n-0.9 ");
+  WriteFile(Path("short.mesh"), shorter);
+  const RunResult warned =
+      RunProgram(kEval, BoxScene("box.mesh") + " --reference_mesh=" + Quote(Path("short.mesh")));
+  EXPECT_EQ(warned.exit_code, 0) << warned.output;
+  EXPECT_NE(warned.output.find("outside the reference mesh"), std::string::npos) << warned.output;
   WriteFile(Path("bad.mesh"), ReplaceOnce(BoxMedit(), "\n-0.5 -0.25", "\n-0.5 oops"));
   ExpectFailure(kEval, BoxScene("box.mesh") + " --reference_mesh=" + Quote(Path("bad.mesh")),
                 {"--reference_mesh", "bad.mesh:6:"});
