@@ -2,7 +2,8 @@
 # What the optimized material costs in accuracy, against what it buys in symmetry: for each scene
 # and regularizer weight, symmat_optimize, then symmat_eval on its held-out loads with
 # --reference_mesh, a finer mesh of the same part (for the cuboid an exactly symmetric one, the
-# mirrored half mesh, which also gives the floor of the measurement).
+# mirrored half mesh, which also gives the floor of the measurement; the same box serves the
+# cuboid clamped at both ends and the graded one).
 #   scripts/accuracy_study.sh [OUT_DIR] [WEIGHTS]     e.g. scripts/accuracy_study.sh out/accuracy "0.1 1"
 # Prints a Markdown table (benchmarks/acceptance/accuracy_table.py). Needs gmsh and python3.
 set -euo pipefail
@@ -18,7 +19,8 @@ GMSH=${GMSH:-gmsh}
 # scene, reference mesh (built below if missing), its .geo, its h
 references=(
   "cuboid_5k        $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
-  "cuboid_graded_5k $out/meshes/cuboid_graded_h0.0471.msh scenes/cuboid_graded.geo          0.0471"
+  "cuboid_bridge_5k $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
+  "cuboid_graded_5k $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
   "cross_6k         $out/meshes/cross_h0.0554.msh         scenes/cross.geo                  0.0554"
   "fan_6k           $out/meshes/fan_h0.0326.msh           scenes/fan.geo                    0.0326"
   "bird_6k          $out/meshes/bird_h0.0406.msh          scenes/bird.geo                   0.0406"
