@@ -45,11 +45,13 @@ int Fail(const std::string& message) {
 }
 
 // Solves the scene's loads on --reference_mesh with s = 1 and compares each evaluation with it.
+// reference_l2_rel: each reference answer's own asymmetry on its mesh (about 1e-13 for an exactly
+// symmetric reference mesh, the case in which the floor means what it says).
 bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
                               const std::vector<std::string>& names,
                               const std::vector<symmat::LoadEvaluation>& evaluations,
                               std::vector<symmat::ReferenceComparison>* comparisons,
-                              std::string* error) {
+                              std::vector<double>* reference_l2_rel, std::string* error) {
   using namespace symmat;
   const std::string flag = "--reference_mesh=" + FLAGS_reference_mesh + ": ";
   TetMesh mesh;
@@ -74,8 +76,10 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
     return false;
   }
   comparisons->clear();
+  reference_l2_rel->clear();
   double distance = 0;
   for (size_t j = 0; j < names.size(); ++j) {
+    reference_l2_rel->push_back(MeasureAsymmetry(setup->boundary_operator(), U.col(j)).l2_rel);
     const Eigen::VectorXd reference =
         InterpolateAtNodes(setup->locator(), U.col(j), scene.mesh, &distance);
     comparisons->push_back(
@@ -124,8 +128,10 @@ int main(int argc, char** argv) {
               scene.setup->num_fixed_nodes());
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}, {"material", FLAGS_material}};
   std::vector<ReferenceComparison> comparisons;
+  std::vector<double> reference_l2_rel;
   if (!FLAGS_reference_mesh.empty()) {
-    if (!CompareWithReferenceMesh(scene, names, evaluations, &comparisons, &error))
+    if (!CompareWithReferenceMesh(scene, names, evaluations, &comparisons, &reference_l2_rel,
+                                  &error))
       return Fail(error);
     report["reference_mesh"] = FLAGS_reference_mesh;
   }
@@ -136,16 +142,17 @@ int main(int argc, char** argv) {
     const ReferenceComparison& c = comparisons[j];
     std::printf(
         "  %-14s against the reference: relative_error %.4e (%.4e after a factor %.4f)  "
-        "floor l2_rel %.4e (all domains %.4e)\n",
+        "floor l2_rel %.4e (all domains %.4e; the reference's own l2_rel %.2e)\n",
         "", c.relative_error, c.relative_error_scaled, c.best_scale, c.floor.l2_rel,
-        c.floor_all.l2_rel);
+        c.floor_all.l2_rel, reference_l2_rel[j]);
     report["loads"][names[j]]["reference"] = {{"relative_error", c.relative_error},
                                               {"relative_error_scaled", c.relative_error_scaled},
                                               {"best_scale", c.best_scale},
                                               {"l2_rel_floor", c.floor.l2_rel},
                                               {"l2_rel_all_floor", c.floor_all.l2_rel},
                                               {"mean_rel_floor", c.floor.mean_rel},
-                                              {"largest_distance", c.largest_distance}};
+                                              {"largest_distance", c.largest_distance},
+                                              {"reference_l2_rel", reference_l2_rel[j]}};
   }
   if (!FLAGS_output.empty()) {
     if (!cli::WriteResultVtu(FLAGS_output, scene, scene.stiffness_scale, &scene.mass_scale, names,

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # What the optimized material costs in accuracy, against what it buys in symmetry: for each scene
 # and regularizer weight, symmat_optimize, then symmat_eval on its held-out loads with
-# --reference_mesh, a finer mesh of the same part (for the cuboid an exactly symmetric one, the
-# mirrored half mesh, which also gives the floor of the measurement; the same box serves the
-# cuboid clamped at both ends and the graded one).
+# --reference_mesh, a finer mesh of the same part: for the cuboids (the same box serves the three)
+# and the cross an exactly symmetric one, a meshed piece reflected into the whole, which also
+# gives the floor of the measurement.
 #   scripts/accuracy_study.sh [OUT_DIR] [WEIGHTS]     e.g. scripts/accuracy_study.sh out/accuracy "0.1 1"
 # Prints a Markdown table (benchmarks/acceptance/accuracy_table.py). Needs gmsh and python3.
 set -euo pipefail
@@ -16,24 +16,25 @@ for b in symmat_optimize symmat_eval; do
 done
 GMSH=${GMSH:-gmsh}
 
-# scene, reference mesh (built below if missing), its .geo, its h
+# scene, reference mesh (built below if missing), its .geo, its h, and the planes that reflect the
+# meshed piece into the whole part (benchmarks/scripts/mirror_mesh.py; "-": the .geo is the part)
 references=(
-  "cuboid_5k        $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
-  "cuboid_bridge_5k $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
-  "cuboid_graded_5k $out/meshes/cuboid_mirror_h0.06.mesh  benchmarks/scenes/cuboid_half.geo 0.06"
-  "cross_6k         $out/meshes/cross_h0.0554.msh         scenes/cross.geo                  0.0554"
-  "fan_6k           $out/meshes/fan_h0.0326.msh           scenes/fan.geo                    0.0326"
-  "bird_6k          $out/meshes/bird_h0.0406.msh          scenes/bird.geo                   0.0406"
+  "cuboid_5k        $out/meshes/cuboid_mirror_h0.06.mesh benchmarks/scenes/cuboid_half.geo  0.06   x"
+  "cuboid_bridge_5k $out/meshes/cuboid_mirror_h0.06.mesh benchmarks/scenes/cuboid_half.geo  0.06   x"
+  "cuboid_graded_5k $out/meshes/cuboid_mirror_h0.06.mesh benchmarks/scenes/cuboid_half.geo  0.06   x"
+  "cross_6k         $out/meshes/cross_sym_h0.06.mesh     benchmarks/scenes/cross_eighth.geo 0.06   xy,x,y"
+  "fan_6k           $out/meshes/fan_h0.0326.msh          scenes/fan.geo                     0.0326 -"
+  "bird_6k          $out/meshes/bird_h0.0406.msh         scenes/bird.geo                    0.0406 -"
 )
 scenes=()
 for row in "${references[@]}"; do
-  read -r scene ref geo h <<<"$row"
+  read -r scene ref geo h planes <<<"$row"
   scenes+=("$scene")
   if [[ ! -f $ref ]]; then
     echo "== reference mesh $ref" >&2
-    if [[ $ref == *mirror* ]]; then  # the half mesh, reflected about x = 0
-      "$GMSH" -3 -nt 1 -setnumber h "$h" "$geo" -o "$out/meshes/half.msh" >"$out/meshes/gmsh.log" 2>&1
-      python3 benchmarks/scripts/mirror_mesh.py "$out/meshes/half.msh" "$ref" >&2
+    if [[ $planes != - ]]; then  # an exactly symmetric mesh: the piece, reflected
+      "$GMSH" -3 -nt 1 -setnumber h "$h" "$geo" -o "$out/meshes/piece.msh" >"$out/meshes/gmsh.log" 2>&1
+      python3 benchmarks/scripts/mirror_mesh.py "$out/meshes/piece.msh" "$ref" --planes "$planes" >&2
     else
       "$GMSH" -3 -nt 1 -setnumber h "$h" "$geo" -o "$ref" >"$out/meshes/gmsh.log" 2>&1
     fi

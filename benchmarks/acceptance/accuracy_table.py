@@ -37,7 +37,8 @@ def main(folder, weights, scenes):
         loads = sorted(held_out_loads(first))
         unscaled = read_report(folder, f"{scene}_unscaled_ref")
         error, scaled, factor, floor = reference_medians(unscaled, loads)
-        symmetric = "mirror" in unscaled["reference_mesh"]
+        # The floor means what it says only when the reference answers are symmetric themselves.
+        symmetric = max(unscaled["loads"][n]["reference"]["reference_l2_rel"] for n in loads) < 1e-8
         floor_text = f"{floor:.2e}" if symmetric else "(reference not symmetric)"
         before = statistics.median(unscaled["loads"][n]["l2_rel"] for n in loads)
         print(markdown_row([scene, "s = 1", "", "", "1", f"{100 * error:.1f}%", "",

@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Reflect a half tet mesh about the plane x = 0 into an exactly mirror-symmetric whole mesh.
+"""Reflect a piece of a tet mesh into an exactly symmetric whole mesh.
 
-Reads a gmsh MSH 4.1 ASCII file of linear tetrahedra lying in x >= 0 (e.g. the half cuboid of
-benchmarks/scenes/cuboid_half.geo), reflects every node x -> -x, merges the nodes on the plane
-(|x| <= tol * bounding-box diagonal, snapped to x = 0 exactly), flips the orientation of the
-reflected tets, and writes a Medit .mesh (ASCII) that symmat reads.
+Reads a gmsh MSH 4.1 ASCII file of linear tetrahedra (e.g. the half cuboid of
+benchmarks/scenes/cuboid_half.geo), reflects it about each plane of --planes in turn, keeping the
+piece and adding its image: "x" maps x -> -x (the piece in x >= 0), "y" maps y -> -y (y >= 0),
+"xy" swaps x and y (the piece in y <= x). Nodes on a plane (within tol * bounding-box diagonal)
+are snapped onto it and shared by both sides; the reflected tets get their orientation flipped.
+Writes a Medit .mesh (ASCII) that symmat reads.
 
-Usage: mirror_mesh.py HALF.msh OUT.mesh [--tol 1e-9]
+"x" alone gives a mirror-symmetric mesh; "xy,x,y" on the eighth 0 <= y <= x of a part with the
+symmetries of a square (benchmarks/scenes/cross_eighth.geo) gives a mesh invariant under all of
+them, so under the 4-fold rotation about z too.
+
+Usage: mirror_mesh.py PIECE.msh OUT.mesh [--planes x] [--tol 1e-9]
 """
 import sys
 
@@ -53,40 +59,52 @@ def read_msh41(path):
     return nodes, tets
 
 
+# plane -> (reflection, signed distance of a point from the plane, positive on the piece's side,
+# the projection onto the plane)
+PLANES = {
+    "x": (lambda p: (-p[0], p[1], p[2]), lambda p: p[0], lambda p: (0.0, p[1], p[2])),
+    "y": (lambda p: (p[0], -p[1], p[2]), lambda p: p[1], lambda p: (p[0], 0.0, p[2])),
+    "xy": (lambda p: (p[1], p[0], p[2]), lambda p: (p[0] - p[1]) / 2 ** 0.5,
+           lambda p: ((p[0] + p[1]) / 2, (p[0] + p[1]) / 2, p[2])),
+}
+
+
+def reflect(V, T, plane, tol, source):
+    """The piece (V, T) and its image about `plane`, sharing the nodes on the plane."""
+    image, distance, project = PLANES[plane]
+    lo = [min(p[c] for p in V) for c in range(3)]
+    hi = [max(p[c] for p in V) for c in range(3)]
+    diag = sum((hi[c] - lo[c]) ** 2 for c in range(3)) ** 0.5
+    if min(distance(p) for p in V) < -tol * diag:
+        sys.exit("%s: the piece must lie on one side of the plane %s" % (source, plane))
+    V = [project(p) if abs(distance(p)) <= tol * diag else p for p in V]
+    mirror = []
+    W = list(V)
+    for p in V:
+        if abs(distance(p)) <= tol * diag:
+            mirror.append(len(mirror))
+        else:
+            mirror.append(len(W))
+            W.append(image(p))
+    # Reflection reverses orientation: swap the last two nodes of each image tet.
+    return W, T + [[mirror[t[0]], mirror[t[1]], mirror[t[3]], mirror[t[2]]] for t in T]
+
+
 def main(argv):
     if len(argv) < 3:
         sys.exit(__doc__)
-    tol = 1e-9
-    if "--tol" in argv:
-        tol = float(argv[argv.index("--tol") + 1])
+    tol = float(argv[argv.index("--tol") + 1]) if "--tol" in argv else 1e-9
+    planes = argv[argv.index("--planes") + 1].split(",") if "--planes" in argv else ["x"]
+    for plane in planes:
+        if plane not in PLANES:
+            sys.exit("--planes: unknown plane '%s' (x, y or xy)" % plane)
     nodes, tets = read_msh41(argv[1])
     used = sorted({n for t in tets for n in t})
-    xs = [nodes[n] for n in used]
-    lo = [min(p[c] for p in xs) for c in range(3)]
-    hi = [max(p[c] for p in xs) for c in range(3)]
-    diag = sum((hi[c] - lo[c]) ** 2 for c in range(3)) ** 0.5
-    if lo[0] < -tol * diag:
-        sys.exit("%s: the half mesh must lie in x >= 0 (min x = %g)" % (argv[1], lo[0]))
-    index = {}
-    V = []
-    for n in used:
-        x, y, z = nodes[n]
-        if abs(x) <= tol * diag:
-            x = 0.0
-        index[n] = len(V)
-        V.append((x, y, z))
-    mirror = {}
-    for n in used:
-        k = index[n]
-        x, y, z = V[k]
-        if x == 0.0:
-            mirror[n] = k
-        else:
-            mirror[n] = len(V)
-            V.append((-x, y, z))
+    index = {n: k for k, n in enumerate(used)}
+    V = [nodes[n] for n in used]
     T = [[index[n] for n in t] for t in tets]
-    # Reflection reverses orientation: swap the last two nodes of each image tet.
-    T += [[mirror[t[0]], mirror[t[1]], mirror[t[3]], mirror[t[2]]] for t in tets]
+    for plane in planes:
+        V, T = reflect(V, T, plane, tol, argv[1])
     with open(argv[2], "w") as f:
         f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(V))
         for x, y, z in V:
@@ -95,8 +113,7 @@ def main(argv):
         for t in T:
             f.write("%d %d %d %d 1\n" % tuple(k + 1 for k in t))
         f.write("End\n")
-    plane = sum(1 for n in used if V[index[n]][0] == 0.0)
-    print("%s: %d nodes (%d on the plane), %d tets" % (argv[2], len(V), plane, len(T)))
+    print("%s: %d nodes, %d tets (planes %s)" % (argv[2], len(V), len(T), ",".join(planes)))
 
 
 if __name__ == "__main__":
