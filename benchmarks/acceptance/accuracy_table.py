@@ -55,8 +55,8 @@ def main(folder, weights, scenes):
                 error_with_factor(optimized["loads"][n]["reference"], compliance) for n in loads)
             after = statistics.median(optimized["loads"][n]["l2_rel"] for n in loads)
             print(markdown_row([scene, w, f"{median:.1f}x", f"{worst:.2f}x", f"{compliance:.3f}",
-                                f"{100 * error:.1f}%", f"{100 * restored:.1f}%", f"{100 * scaled:.1f}%",
-                                f"{factor:.3f}", f"{after:.2e}", ""]))
+                                f"{100 * error:.1f}%", f"{100 * restored:.1f}%",
+                                f"{100 * scaled:.1f}%", f"{factor:.3f}", f"{after:.2e}", ""]))
 
 
 if __name__ == "__main__":

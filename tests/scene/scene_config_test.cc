@@ -118,7 +118,8 @@ TEST(ReadSceneConfig, RejectsMalformedJson) {
 TEST(ReadSceneConfig, RejectsAnUnknownKey) {
   ExpectRejected(
       "unknown.json",
-      R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1", "youngs_modulu": 3})",
+      R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",)"
+      R"( "youngs_modulu": 3})",
       "unknown key \"youngs_modulu\"");
 }
 
