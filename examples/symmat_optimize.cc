@@ -280,8 +280,10 @@ int main(int argc, char** argv) {
         before[j].all_boundary.l2_rel / std::max(after[j].all_boundary.l2_rel, 1e-300);
     ratios.push_back(ratio);
     ratios_all.push_back(ratio_all);
+    // A load that acts on fixed nodes only has no compliance to compare: 1.
+    const double compliance_before = loads.col(j).dot(before[j].displacement);
     const double compliance_ratio =
-        loads.col(j).dot(after[j].displacement) / loads.col(j).dot(before[j].displacement);
+        compliance_before > 0 ? loads.col(j).dot(after[j].displacement) / compliance_before : 1.0;
     compliance_ratios.push_back(compliance_ratio);
     if (j >= num_named) held_out_ratios.push_back(ratio);
     std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(),
