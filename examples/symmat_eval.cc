@@ -67,6 +67,8 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
     *error = flag + *error;
     return false;
   }
+  for (const std::string& note : notes)
+    std::fprintf(stderr, "%snote: %s\n", flag.c_str(), note.c_str());
   for (const std::string& w : warnings)
     std::fprintf(stderr, "%swarning: %s\n", flag.c_str(), w.c_str());
   Eigen::MatrixXd loads, U;
@@ -75,15 +77,14 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
     *error = flag + *error;
     return false;
   }
+  double distance = 0;
+  const Eigen::MatrixXd reference = InterpolateAtNodes(setup->locator(), U, scene.mesh, &distance);
   comparisons->clear();
   reference_l2_rel->clear();
-  double distance = 0;
   for (size_t j = 0; j < names.size(); ++j) {
     reference_l2_rel->push_back(MeasureAsymmetry(setup->boundary_operator(), U.col(j)).l2_rel);
-    const Eigen::VectorXd reference =
-        InterpolateAtNodes(setup->locator(), U.col(j), scene.mesh, &distance);
-    comparisons->push_back(
-        CompareWithReference(*scene.setup, evaluations[j].displacement, reference, distance));
+    comparisons->push_back(CompareWithReference(*scene.setup, evaluations[j].displacement,
+                                                reference.col(j), distance));
   }
   const double diagonal =
       (scene.mesh.V.colwise().maxCoeff() - scene.mesh.V.colwise().minCoeff()).norm();

@@ -5,21 +5,22 @@
 
 namespace symmat {
 
-Eigen::VectorXd InterpolateAtNodes(const PointLocator& reference_locator,
-                                   const Eigen::VectorXd& reference_field, const TetMesh& mesh,
+Eigen::MatrixXd InterpolateAtNodes(const PointLocator& reference_locator,
+                                   const Eigen::MatrixXd& reference_fields, const TetMesh& mesh,
                                    double* largest_distance) {
-  Eigen::VectorXd field = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
+  Eigen::MatrixXd fields = Eigen::MatrixXd::Zero(3 * mesh.num_nodes(), reference_fields.cols());
   double distance = 0;
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     const PointLocation at = reference_locator.Locate(mesh.V.row(n).transpose());
     distance = std::max(distance, at.distance);
     for (int j = 0; j < 4; ++j) {
       if (at.weights[j] == 0) continue;
-      field.segment<3>(3 * n) += at.weights[j] * reference_field.segment<3>(3 * at.nodes[j]);
+      fields.middleRows<3>(3 * n) +=
+          at.weights[j] * reference_fields.middleRows<3>(3 * at.nodes[j]);
     }
   }
   if (largest_distance) *largest_distance = distance;
-  return field;
+  return fields;
 }
 
 ReferenceComparison CompareWithReference(const StaticSetup& setup, const Eigen::VectorXd& u,

@@ -33,11 +33,12 @@ struct ReferenceComparison {
   double largest_distance = 0;  // of a node outside the reference mesh, 0 when all are inside
 };
 
-// The nodal field reference_field (3 #V_ref, node-major) of the mesh behind reference_locator,
-// interpolated at the nodes of mesh. Returns 3 #V; *largest_distance (may be null) receives the
-// largest distance of a node of mesh from the reference mesh.
-Eigen::VectorXd InterpolateAtNodes(const PointLocator& reference_locator,
-                                   const Eigen::VectorXd& reference_field, const TetMesh& mesh,
+// The nodal fields reference_fields (3 #V_ref by L, node-major columns) of the mesh behind
+// reference_locator, interpolated at the nodes of mesh (each node located once for all columns).
+// Returns 3 #V by L; *largest_distance (may be null) receives the largest distance of a node of
+// mesh from the reference mesh.
+Eigen::MatrixXd InterpolateAtNodes(const PointLocator& reference_locator,
+                                   const Eigen::MatrixXd& reference_fields, const TetMesh& mesh,
                                    double* largest_distance = nullptr);
 
 // u: the answer on setup's mesh (3 #V); reference: the reference answer interpolated at its
