@@ -72,7 +72,8 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
   for (const std::string& w : warnings)
     std::fprintf(stderr, "%swarning: %s\n", flag.c_str(), w.c_str());
   Eigen::MatrixXd loads, U;
-  if (!DiscretizeNamedLoads(names, mesh, *scene.group, setup->nodal_volumes(), &loads, error) ||
+  if (!DiscretizeNamedLoads(names, mesh, *scene.group, setup->nodal_volumes(),
+                            setup->boundary_areas(), &loads, error) ||
       !setup->Solve(Eigen::VectorXd::Ones(mesh.num_tets()), loads, &U, error)) {
     *error = flag + *error;
     return false;

@@ -207,12 +207,13 @@ int main(int argc, char** argv) {
           trained, FLAGS_time_step);
     }
   }
-  SymmetricLoad density;
-  if (!MakeSymmetricLoad(FLAGS_scenario_load, scene.mesh, *scene.group, &density, &error)) {
+  SymmetricLoad scenario_load;
+  if (!MakeSymmetricLoad(FLAGS_scenario_load, scene.mesh, *scene.group, &scenario_load, &error)) {
     return Fail("--scenario_load: " + error);
   }
-  const Eigen::VectorXd load =
-      DiscretizeLoad(scene.mesh, density.density, scene.setup->nodal_volumes());
+  const Eigen::VectorXd load = DiscretizeLoad(scene.mesh, scenario_load,
+                                              scene.setup->nodal_volumes(),
+                                              scene.setup->boundary_areas());
   const Markers markers = ChooseMarkers(scene.mesh, *scene.group, scene.setup->node_is_fixed());
   std::printf(
       "symmat_simulate: %s: %d nodes, %d tets, %s elasticity, h = %g, %g s, %s of '%s'; markers at "

@@ -38,9 +38,9 @@ DEFINE_double(density, 1.0, "Mass density (lumped mass).");
 DEFINE_string(
     load, "scene",
     "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, "
-    "bump:SEED, tip:SEED, band:K (symmat/symmetry/symmetric_loads.h), band:all (the bands "
-    "symmetric under the group); 'all' for every named load symmetric under the group; 'scene' "
-    "for the scene's loads.");
+    "surface:SEED (a traction on the boundary), bump:SEED, tip:SEED, band:K "
+    "(symmat/symmetry/symmetric_loads.h), band:all (the bands symmetric under the group); 'all' "
+    "for every named load symmetric under the group; 'scene' for the scene's loads.");
 DEFINE_string(material, "",
               ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
@@ -251,8 +251,8 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
 
 bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names,
                 Eigen::MatrixXd* loads, std::string* error) {
-  if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(), loads,
-                            error)) {
+  if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(),
+                            scene.setup->boundary_areas(), loads, error)) {
     *error = "--load: " + *error;
     return false;
   }

@@ -67,7 +67,7 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s,
   for (int k = 0; k < n; ++k) result->validation_loads.push_back("bump:" + std::to_string(501 + k));
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
-                            setup.nodal_volumes(), &loads, error)) {
+                            setup.nodal_volumes(), setup.boundary_areas(), &loads, error)) {
     return false;
   }
   constexpr int kFrequencies = 5;
@@ -134,7 +134,7 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s,
   }
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->training_loads, setup.mesh(), setup.group(),
-                            setup.nodal_volumes(), &loads, error)) {
+                            setup.nodal_volumes(), setup.boundary_areas(), &loads, error)) {
     return false;
   }
 

@@ -197,6 +197,7 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
     setup->assembler_->SetConstantTerm(PenaltyEntries(setup->constraint_points_, dofs, kappa));
   }
   setup->nodal_volumes_ = NodalVolumes(mesh);
+  setup->boundary_areas_ = BoundaryNodeAreas(mesh, setup->boundary_.F);
   setup->tet_volumes_ = TetVolumes(mesh);
   auto build = [&](SampleSet samples, bool restrict_to_domain) {
     AsymmetryOperatorOptions options;

@@ -84,6 +84,8 @@ class StaticSetup {
   const AsymmetryOperator& volume_operator() const { return volume_operator_; }
   const AsymmetryOperator& node_operator() const { return node_operator_; }
   const Eigen::VectorXd& nodal_volumes() const { return nodal_volumes_; }
+  // #V lumped boundary areas A_n (zero on interior nodes): the weights of a traction.
+  const Eigen::VectorXd& boundary_areas() const { return boundary_areas_; }
   const Eigen::VectorXd& tet_volumes() const { return tet_volumes_; }
   const MaterialParameters& material() const { return material_; }
   // W_v on the free dofs: the nodal volume of each free dof's node.
@@ -105,7 +107,7 @@ class StaticSetup {
   std::unique_ptr<StiffnessAssembler> assembler_;
   std::unique_ptr<PointLocator> locator_;
   AsymmetryOperator boundary_operator_, all_boundary_operator_, volume_operator_, node_operator_;
-  Eigen::VectorXd nodal_volumes_, tet_volumes_;
+  Eigen::VectorXd nodal_volumes_, boundary_areas_, tet_volumes_;
   double boundary_symmetry_defect_ = 0;
 };
 

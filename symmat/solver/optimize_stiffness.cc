@@ -202,8 +202,8 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     std::vector<std::string> names;
     for (int j = 1; j <= options.num_probe_loads; ++j) names.push_back("bump:" + std::to_string(j));
     Eigen::MatrixXd probes;
-    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(), &probes,
-                              error))
+    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
+                              setup.boundary_areas(), &probes, error))
       return false;
     groups.push_back(
         {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
@@ -231,7 +231,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   if (!options.guard_loads.empty()) {
     Eigen::MatrixXd guards;
     if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(),
-                              setup.nodal_volumes(), &guards, error)) {
+                              setup.nodal_volumes(), setup.boundary_areas(), &guards, error)) {
       *error = "guard loads: " + *error;
       return false;
     }

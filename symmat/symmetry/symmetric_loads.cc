@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <random>
 
+#include <glog/logging.h>
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
@@ -185,23 +187,33 @@ bool ParseSeed(const std::string& text, unsigned* seed) {
 
 bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
                           const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
-                          Eigen::MatrixXd* loads, std::string* error) {
+                          const Eigen::VectorXd& boundary_areas, Eigen::MatrixXd* loads,
+                          std::string* error) {
   loads->resize(3 * mesh.num_nodes(), static_cast<Eigen::Index>(names.size()));
   for (size_t j = 0; j < names.size(); ++j) {
     SymmetricLoad load;
     if (!MakeSymmetricLoad(names[j], mesh, group, &load, error)) return false;
-    loads->col(static_cast<Eigen::Index>(j)) = DiscretizeLoad(mesh, load.density, nodal_volumes);
+    loads->col(static_cast<Eigen::Index>(j)) =
+        DiscretizeLoad(mesh, load, nodal_volumes, boundary_areas);
   }
   return true;
 }
 
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
-                               const Eigen::VectorXd& nodal_volumes) {
+                               const Eigen::VectorXd& nodal_weights) {
+  CHECK_EQ(nodal_weights.size(), mesh.num_nodes());
   Eigen::VectorXd f(3 * mesh.num_nodes());
   for (int n = 0; n < mesh.num_nodes(); ++n) {
-    f.segment<3>(3 * n) = density(mesh.V.row(n).transpose()) * nodal_volumes[n];
+    f.segment<3>(3 * n) = density(mesh.V.row(n).transpose()) * nodal_weights[n];
   }
   return f;
+}
+
+Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const SymmetricLoad& load,
+                               const Eigen::VectorXd& nodal_volumes,
+                               const Eigen::VectorXd& boundary_areas) {
+  return DiscretizeLoad(mesh, load.density,
+                        load.measure == LoadMeasure::kVolume ? nodal_volumes : boundary_areas);
 }
 
 double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,
@@ -253,6 +265,14 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
       return false;
     }
     load->density = RandomPolynomialLoad(mesh, group, seed);
+  } else if (name.rfind("surface:", 0) == 0) {
+    unsigned seed = 0;
+    if (!ParseSeed(name.substr(8), &seed)) {
+      *error = "load '" + name + "': expected surface:SEED with SEED a non-negative integer";
+      return false;
+    }
+    load->density = RandomPolynomialLoad(mesh, group, seed);
+    load->measure = LoadMeasure::kBoundaryArea;
   } else if (name.rfind("bump:", 0) == 0) {
     unsigned seed = 0;
     if (!ParseSeed(name.substr(5), &seed)) {

@@ -1,5 +1,6 @@
 // Symmetric loads: continuous body-force densities b(x) with b(g(x)) = T b(x) for every group
-// element, discretized consistently as nodal forces f_n = b(x_n) V_n with the lumped nodal volume
+// element, discretized consistently as nodal forces f_n = b(x_n) V_n with the lumped nodal volume,
+// and tractions t(x) on the boundary, discretized as t(x_n) A_n with the lumped boundary area
 // (METHOD.md section 8: equal forces on unequal nodes would be a physically asymmetric load).
 //
 // Named loads (the paper's, section 5):
@@ -9,6 +10,7 @@
 //   outward    away from the plane or axis, on the ends
 //   spin       about the rotation axis, on the ends (rotation groups only)
 //   random:S   (1/|G|) sum_g T_g phi(g^{-1} x) for a random quadratic polynomial phi, seed S
+//   surface:S  the same density as random:S, as a traction (per unit area) on the boundary
 //   bump:S     a Gaussian bump (width 0.2 of the half bounding-box diagonal) at a random node,
 //              radial, axial or tangential by S modulo 3, symmetrized
 //   tip:S      the same with width 0.1, centred in the outer quarter of the distance from the
@@ -34,9 +36,13 @@ namespace symmat {
 
 using LoadDensity = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
 
+// What a load's density is per: unit volume (a body force) or unit boundary area (a traction).
+enum class LoadMeasure { kVolume, kBoundaryArea };
+
 struct SymmetricLoad {
   std::string name;
-  LoadDensity density;  // force per unit volume
+  LoadDensity density;  // force per unit volume, or per unit area for a traction
+  LoadMeasure measure = LoadMeasure::kVolume;
 };
 
 // The named loads that are symmetric under `group` on `mesh` ("all" expands to these).
@@ -57,15 +63,22 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
 std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
                                                       const SymmetryGroup& group, int degree);
 
-// Nodal forces f_n = b(x_n) V_n (3 #V, node-major). nodal_volumes: NodalVolumes(mesh).
+// Nodal forces f_n = density(x_n) w_n (3 #V, node-major) for nodal weights w (#V): the nodal
+// volumes (NodalVolumes) for a body force, the boundary areas (BoundaryNodeAreas) for a traction.
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
-                               const Eigen::VectorXd& nodal_volumes);
+                               const Eigen::VectorXd& nodal_weights);
+
+// The nodal forces of `load`, weighted by the measure it names.
+Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const SymmetricLoad& load,
+                               const Eigen::VectorXd& nodal_volumes,
+                               const Eigen::VectorXd& boundary_areas);
 
 // The nodal forces of named loads, one column each (3 #V by names.size()): MakeSymmetricLoad then
 // DiscretizeLoad. False with the message of the first name that fails.
 bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
                           const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
-                          Eigen::MatrixXd* loads, std::string* error);
+                          const Eigen::VectorXd& boundary_areas, Eigen::MatrixXd* loads,
+                          std::string* error);
 
 // Largest |b(g x) - T b(x)| over the mesh nodes relative to the largest |b|.
 double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "symmat/fem/nodal_weights.h"
+#include "symmat/mesh/boundary_surface.h"
 #include "symmat/symmetry/builtin_groups.h"
 #include "tests/symmetry/symmetric_meshes.h"
 
@@ -175,18 +176,51 @@ TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOn
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
   const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  const Eigen::VectorXd areas = BoundaryNodeAreas(mesh, ExtractBoundarySurface(mesh).F);
   Eigen::MatrixXd loads;
   std::string error;
-  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3"}, mesh, mirror, volumes, &loads, &error))
+  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3", "surface:3"}, mesh, mirror, volumes,
+                                   areas, &loads, &error))
       << error;
   ASSERT_EQ(loads.rows(), 3 * mesh.num_nodes());
-  ASSERT_EQ(loads.cols(), 2);
+  ASSERT_EQ(loads.cols(), 3);
   SymmetricLoad random3;
   ASSERT_TRUE(MakeSymmetricLoad("random:3", mesh, mirror, &random3, &error));
   EXPECT_EQ(loads.col(1), DiscretizeLoad(mesh, random3.density, volumes));
-  EXPECT_FALSE(
-      DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, &loads, &error));
+  EXPECT_EQ(loads.col(2), DiscretizeLoad(mesh, random3.density, areas));
+  EXPECT_FALSE(DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, areas,
+                                    &loads, &error));
   EXPECT_TRUE(HasText(error, "spin")) << error;
+}
+
+TEST(MakeSymmetricLoad, GivesASurfaceLoadAsATractionOnTheBoundaryOnly) {
+  const TetMesh mesh = testing::MakeBoxMesh({-1, -0.5, -0.5}, {1, 0.5, 0.5}, 6, 3, 3);
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  SymmetricLoad surface, random;
+  std::string error;
+  ASSERT_TRUE(MakeSymmetricLoad("surface:5", mesh, mirror, &surface, &error)) << error;
+  ASSERT_TRUE(MakeSymmetricLoad("random:5", mesh, mirror, &random, &error)) << error;
+  EXPECT_EQ(surface.measure, LoadMeasure::kBoundaryArea);
+  EXPECT_EQ(random.measure, LoadMeasure::kVolume);
+  const BoundarySurface boundary = ExtractBoundarySurface(mesh);
+  const Eigen::VectorXd areas = BoundaryNodeAreas(mesh, boundary.F);
+  const Eigen::VectorXd f = DiscretizeLoad(mesh, surface, NodalVolumes(mesh), areas);
+  std::vector<bool> on_boundary(mesh.num_nodes(), false);
+  for (int n : boundary.nodes) on_boundary[n] = true;
+  int loaded = 0;
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    if (!on_boundary[n]) {
+      EXPECT_EQ(f.segment<3>(3 * n).norm(), 0.0) << "interior node " << n;
+      continue;
+    }
+    const Eigen::Vector3d t = surface.density(mesh.V.row(n).transpose());
+    EXPECT_NEAR((f.segment<3>(3 * n) - t * areas[n]).norm(), 0.0, 1e-14) << n;
+    loaded += f.segment<3>(3 * n).norm() > 0;
+  }
+  EXPECT_GT(loaded, 0);
+  // The weights of a traction sum to the surface of the 2 x 1 x 1 box.
+  EXPECT_NEAR(areas.sum(), 2 * (2 * 1 + 2 * 1 + 1 * 1), 1e-12);
+  EXPECT_TRUE(HasText(LoadError("surface:x", mesh, mirror), "surface:SEED"));
 }
 
 TEST(MakeSymmetricLoad, PutsTheEndLoadsOnlyOnTheOuterQuarter) {
