@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   liblbfgsb-dev libspectra-dev nlohmann-json3-dev
   libopenblas0-pthread
-  gmsh gnuplot-nox
+  gmsh tetgen gnuplot-nox
 )
 
 missing=()

@@ -52,6 +52,22 @@ TEST(ReadMesh, DispatchesByExtensionAndValidates) {
   EXPECT_CONTAINS(JoinNotes(notes), "elements of type 2 (triangle)");
 }
 
+TEST(ReadMesh, ReadsTheSceneMeshTetgenWrote) {
+  // scenes/dumbbell_tetgen_4k: a gmsh surface filled by TetGen 1.5 (1-based, as TetGen writes).
+  TetMesh mesh;
+  std::vector<std::string> notes;
+  std::string error;
+  ASSERT_TRUE(ReadMesh(std::string(SYMMAT_SCENES_DIR) + "/dumbbell_tetgen_4k.node", &mesh, &notes,
+                       &error))
+      << error;
+  EXPECT_EQ(mesh.num_nodes(), 1348);
+  EXPECT_EQ(mesh.num_tets(), 4313);
+  for (int t = 0; t < mesh.num_tets(); ++t) ASSERT_GT(testing::SignedTetVolume(mesh, t), 0) << t;
+  // TetGen's tets are positively oriented and it uses every point: the one note is the numbering.
+  EXPECT_EQ(JoinNotes(notes), std::string(SYMMAT_SCENES_DIR) +
+                                  "/dumbbell_tetgen_4k.node: point numbering starts at 1\n");
+}
+
 TEST(ReadMesh, RejectsUnknownExtensionsAndInvalidMeshes) {
   const std::string dir = testing::MakeTempDir();
   TetMesh mesh;
