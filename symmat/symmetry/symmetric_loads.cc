@@ -296,8 +296,8 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     load->density = BandLoad(fs, group, k);
   } else {
     *error = "unknown load '" + name +
-             "'; expected gravity, down_ends, outward, spin, random:SEED, bump:SEED, tip:SEED, "
-             "band:K or all";
+             "'; expected gravity, down_ends, outward, spin, random:SEED, surface:SEED, "
+             "bump:SEED, tip:SEED, band:K or all";
     return false;
   }
   const double defect = LoadSymmetryDefect(mesh, group, load->density);

@@ -28,6 +28,7 @@ TEST(MakeSymmetricLoad, RejectsAnUnknownName) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
   EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "unknown load 'wind'"));
+  EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "random:SEED, surface:SEED, bump:SEED"));
   EXPECT_TRUE(HasText(LoadError("", mesh, mirror), "unknown load"));
   EXPECT_TRUE(HasText(LoadError("Gravity", mesh, mirror), "unknown load"));
 }
