@@ -23,7 +23,7 @@
 # --solve_only) and asymmetry of the mirrored meshes (symmat_eval) -> 6 iteration / floor ratio
 # (bm_iteration_ratio); 5a the error of every cuboid mesh up to 50k tets, unscaled and optimized,
 # against a mirrored mesh of 426k tets (symmat_eval --reference_mesh);
-# 5b a measured 1-second linear dynamic run (symmat_simulate) per cuboid mesh
+# 5b a measured 1-second linear dynamic run (symmat_simulate) per cuboid and cross mesh
 # -> 7 held-out asymmetry against an optimization time budget at about 12k
 # tets (--time_limit 5, 10, 20, 40 s and no limit) -> 8 benchmarks/scripts/analyze.py: CSVs, fits,
 # gnuplot PNGs, summary.md.
@@ -86,7 +86,7 @@ if [[ $QUICK == 1 ]]; then
   for s in cuboid_1k cuboid_5k cuboid_12k cross_2k cross_6k fan_2k fan_6k; do
     echo "${s%%_*} $ROOT/scenes/$s.json" >>"$SCENES_TXT"
   done
-  MIRROR_H="0.196"
+  MIRROR_H="0.196"; CROSS_MIRROR_H="0.2"
 else
   for family in $FAMILIES; do
     if ! ls "$WORK/series/${family}"_h[0-9]*.msh >/dev/null 2>&1 || [[ $(ls "$WORK/series/${family}"_h[0-9]*.msh | wc -l) -lt 6 ]]; then
@@ -100,18 +100,27 @@ else
       echo "$family $(make_scene "$template" "$msh" "$name")" >>"$SCENES_TXT"
     done
   done
-  MIRROR_H="0.196 0.119"
+  MIRROR_H="0.196 0.119"; CROSS_MIRROR_H="0.2 0.12"
 fi
-# Exactly symmetric references: half cuboid meshed by gmsh, reflected about x = 0.
+# Exactly symmetric references: half cuboid meshed by gmsh, reflected about x = 0; an eighth of
+# the cross reflected about y = x, x = 0 and y = 0.
 MIRRORS=()
-for h in $MIRROR_H; do
-  half="$WORK/mirror/cuboid_half_h$h.msh"; whole="$WORK/mirror/cuboid_mirror_h$h.mesh"
+mirror_scene() {  # PIECE.geo H PLANES TEMPLATE.json NAME -> prints the scene path
+  local piece="$WORK/mirror/$5_piece.msh" whole="$WORK/mirror/$5.mesh"
   if [[ ! -f $whole ]]; then
-    "$GMSH" -3 -nt 1 -setnumber h "$h" "$ROOT/benchmarks/scenes/cuboid_half.geo" -o "$half" >"$WORK/gmsh_half.log" 2>&1
-    "$PY" "$ROOT/benchmarks/scripts/mirror_mesh.py" "$half" "$whole" >&2
+    "$GMSH" -3 -nt 1 -setnumber h "$2" "$1" -o "$piece" >"$WORK/gmsh_half.log" 2>&1
+    "$PY" "$ROOT/benchmarks/scripts/mirror_mesh.py" "$piece" "$whole" --planes "$3" >&2
   fi
-  MIRRORS+=("$(make_scene "$ROOT/scenes/cuboid_1k.json" "$whole" "cuboid_mirror_h$h")")
+  make_scene "$4" "$whole" "$5"
+}
+for h in $MIRROR_H; do
+  MIRRORS+=("$(mirror_scene "$ROOT/benchmarks/scenes/cuboid_half.geo" "$h" x "$ROOT/scenes/cuboid_1k.json" "cuboid_mirror_h$h")")
 done
+if [[ " $FAMILIES " == *" cross "* ]]; then
+  for h in $CROSS_MIRROR_H; do
+    MIRRORS+=("$(mirror_scene "$ROOT/benchmarks/scenes/cross_eighth.geo" "$h" xy,x,y "$ROOT/scenes/cross_2k.json" "cross_mirror_h$h")")
+  done
+fi
 
 # 3. Micro-benchmarks (Google Benchmark, CSV).
 if ! step micro; then :
@@ -156,13 +165,17 @@ step table1 && while read -r family scene; do
   mv "$RUNS.new" "$RUNS"
 done <"$SCENES_TXT"
 
-# 5. The exactly symmetric references, measured with the same loads.
-LOADS="down_ends,outward$(for k in $(seq 1001 1020); do printf ',random:%d' "$k"; done)"
+# 5. The exactly symmetric references, measured with the same loads: the scene's named loads and
+# the 20 held-out random ones.
+RANDOM_LOADS="$(for k in $(seq 1001 1020); do printf ',random:%d' "$k"; done)"
+scene_loads() { "$PY" -c "import json,sys; print(','.join(json.load(open(sys.argv[1]))['loads']))" "$1"; }
+LOADS="$(scene_loads "$ROOT/scenes/cuboid_1k.json")$RANDOM_LOADS"
 step mirror && : >"$WORK/reports/mirror_runs.txt"
 step mirror && for scene in "${MIRRORS[@]}"; do
   name=$(basename "$scene" .json)
   log "symmat_eval $name"
-  "$EVAL" --scene="$scene" --load="$LOADS" --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
+  "$EVAL" --scene="$scene" --load="$(scene_loads "$scene")$RANDOM_LOADS" \
+    --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
   "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>/dev/null
   echo "$name" >>"$WORK/reports/mirror_runs.txt"
 done
@@ -201,8 +214,9 @@ if step accuracy; then
 fi
 
 # 5b. A 1-second dynamic run (linear implicit Euler, h = 0.01, an impulse of down_ends, then free
-# vibration) on every cuboid mesh, unoptimized and (where step 4 kept it) with the optimized
-# material, and on the mirrored references: the wall time of symmat_simulate and the run l2_rel.
+# vibration) on every cuboid and cross mesh, unoptimized and (where step 4 kept it) with the
+# optimized material, and on the mirrored references: the wall time of symmat_simulate and the
+# run l2_rel.
 run_dynamic() {  # SCENE MATERIAL_OR_EMPTY TAG
   local flags=(--scene="$1" --model=linear --duration=1 --scenario=impulse --frame_every=0
                --variants=material --output_prefix="$WORK/dynamic/$3")
@@ -218,7 +232,7 @@ run_dynamic() {  # SCENE MATERIAL_OR_EMPTY TAG
 }
 step dynamic && mkdir -p "$WORK/dynamic" && : >"$WORK/reports/dynamic_runs.txt"
 step dynamic && while read -r family scene; do
-  [[ $family == cuboid ]] || continue
+  [[ $family == cuboid || $family == cross ]] || continue
   name=$(basename "$scene" .json)
   log "symmat_simulate $name (1 s, linear)"
   run_dynamic "$scene" "" "$name.dyn"

@@ -150,6 +150,114 @@ def read_budget(rep):
     return budget
 
 
+# The families of the speed-error study: those with an exactly symmetric reference mesh (a
+# mirrored half cuboid, a cross eighth reflected about three planes).
+SPEED_ERROR_FAMILIES = ("cuboid", "cross")
+
+
+def speed_error_section(fam, se, answers):
+    """The summary's speed-error table of one family and its answers (appended to answers)."""
+    md = ["\n## Speed against error (%s; asymmetry l2_rel on the boundary samples of Omega_1)\n" % fam]
+    md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
+              "median of 3); static loads: the scene's named loads (geometric mean) and random:1001..1020 "
+              "(median). 1 s dynamics = wall time of `symmat_simulate --model=linear --duration=1 "
+              "--scenario=impulse` (implicit Euler, h = 0.01, one factorization, 100 steps; mesh reading and "
+              "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run. "
+              "Error (cuboid only) = `symmat_eval --reference_mesh` against the mirrored mesh of 426k tets "
+              "(meshes with h at least twice the reference's): the volume-weighted nodal error of the random "
+              "loads' displacements, and the floor of the measurement (the l2_rel of the reference answer "
+              "interpolated at the mesh's nodes), medians over the random loads.\n")
+    md.append("| kind | scene | tets | static solve s | 1 s dynamics s | median l2_rel random | geomean l2_rel named | dynamics run l2_rel | error vs reference | floor of l2_rel |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    for r in se:
+        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e | %.3e | %s | %s |" % (
+            r["kind"], r["scene"], r["tets"], r["static_solve_s"], r["dynamic_1s_s"], r["median_l2_rel_random"],
+            r["geomean_l2_rel_named"], r["dynamic_run_l2_rel"],
+            "" if math.isnan(r["median_relative_error_random"]) else "%.1f%%" % (100 * r["median_relative_error_random"]),
+            "" if math.isnan(r["median_l2_rel_floor_random"]) else "%.2e" % r["median_l2_rel_floor_random"]))
+    refined = [r for r in se if r["kind"].startswith("refined")]
+    md.append("")
+    fit_static = fit_loglog([r["tets"] for r in refined], [r["static_solve_s"] for r in refined])
+    dyn_refined = [r for r in refined if not math.isnan(r["dynamic_1s_s"])]
+    fit_dynamic = fit_loglog([r["tets"] for r in dyn_refined], [r["dynamic_1s_s"] for r in dyn_refined]) if len(dyn_refined) >= 2 else None
+    for metric, label, time_key, fit_t in (
+            ("median_l2_rel_random", "held-out random loads", "static_solve_s", fit_static),
+            ("geomean_l2_rel_named", "named loads", "static_solve_s", fit_static),
+            ("dynamic_run_l2_rel", "1 s dynamic run", "dynamic_1s_s", fit_dynamic)):
+        rows = [r for r in refined if not math.isnan(r[metric])]
+        fit_e = fit_loglog([r["tets"] for r in rows], [r[metric] for r in rows]) if len(rows) >= 2 else None
+        if not fit_e or not fit_t:
+            continue
+        kind = "dynamic run time" if time_key == "dynamic_1s_s" else "static solve time"
+        md.append("- Refinement, %s: l2_rel ~ tets^%.3f (%s ~ tets^%.2f), fitted on %d..%d tets." % (
+            label, fit_e[1], kind, fit_t[1], min(r["tets"] for r in rows), max(r["tets"] for r in rows)))
+        for o in [r for r in se if r["kind"] == "optimized"]:
+            target = o[metric]
+            if math.isnan(target):
+                continue
+            if fit_e[1] >= 0:
+                md.append("  - refinement does not reduce this asymmetry at all in the measured range")
+                continue
+            need = math.exp((math.log(target) - fit_e[0]) / fit_e[1])
+            solve_need = math.exp(fit_t[0] + fit_t[1] * math.log(need))
+            # Both ends from the fit: a single solve-time sample on a loaded machine is noisy.
+            solve_coarse_fit = math.exp(fit_t[0] + fit_t[1] * math.log(o["tets"]))
+            maxt = max(r["tets"] for r in refined)
+            answers.append({"family": fam, "metric": metric, "optimized_scene": o["scene"],
+                            "optimized_tets": o["tets"], "optimized_l2_rel": target,
+                            "refined_tets_needed": need, "element_ratio": need / o["tets"],
+                            "solve_s_optimized": o[time_key], "solve_s_optimized_fit": solve_coarse_fit,
+                            "solve_s_needed": solve_need, "solve_time_ratio": solve_need / solve_coarse_fit,
+                            "extrapolated": "yes" if need > maxt else "no"})
+            md.append("  - to match the optimized %s (%d tets, l2_rel %.3e), plain refinement needs about %.3g tets = "
+                      "**%.3gx the elements** and **%.3gx the %s** (fitted: %.3g s vs %.3g s; "
+                      "measured on the coarse mesh %.3g s)%s." % (
+                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / solve_coarse_fit, kind,
+                          solve_need, solve_coarse_fit, o[time_key],
+                          ", extrapolated beyond the largest mesh measured (%d tets)" % maxt if need > maxt else ""))
+    return md
+
+
+def plot_speed_error(fam, se, dat, out):
+    """speed_error_FAM.png (static) and speed_error_dynamic_FAM.png from one family's rows."""
+    os.makedirs(dat, exist_ok=True)
+    kinds = [("refined (s = 1)", "refined"), ("optimized", "optimized"), ("mirrored (exactly symmetric)", "mirrored")]
+    for kind, short in kinds:
+        with open(os.path.join(dat, "se_%s_%s.dat" % (fam, short)), "w") as f:
+            for r in sorted((r for r in se if r["kind"] == kind), key=lambda r: r["tets"]):
+                # A mirrored mesh's asymmetry is round-off (~1e-14): draw it at the bottom of the axis.
+                f.write("%d %g %g %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
+                                                 max(r["geomean_l2_rel_named"], 1.2e-3), r["dynamic_1s_s"],
+                                                 max(r["dynamic_run_l2_rel"], 1.2e-3)))
+    d = os.path.join(dat, "se_%s" % fam)
+    gnuplot(os.path.join(out, "speed_error_%s.png" % fam), "1000,650", """set logscale xy
+set yrange [1e-3:0.3]
+set grid
+set key right top
+set format y '%%.0e'
+set xlabel 'static solve time: factorization + 1 solve (s)'
+set ylabel 'asymmetry l2_rel'
+set title '%s: static asymmetry against solve cost (2 cores)'
+plot '%s_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
+     '%s_refined.dat' u 2:4 w lp pt 5 t 'refined, named loads (geomean)', \\
+     '%s_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
+     '%s_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
+     '%s_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'exactly symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
+""" % (fam, d, d, d, d, d))
+    gnuplot(os.path.join(out, "speed_error_dynamic_%s.png" % fam), "1000,650", """set logscale xy
+set yrange [1e-3:1]
+set grid
+set key right top
+set format y '%%.0e'
+set xlabel 'wall time of a 1 s linear implicit-Euler run, symmat_simulate (s)'
+set ylabel 'run l2_rel of the motion'
+set title '%s: asymmetry of a 1 s dynamic run (impulse, free vibration) against its cost (2 cores)'
+plot '%s_refined.dat' u 5:6 w lp pt 7 t 'refined (s = 1)', \\
+     '%s_optimized.dat' u 5:6 w p pt 9 ps 2 t 'optimized coarse mesh', \\
+     '%s_mirrored.dat' u 5:6 w p pt 13 ps 2 t 'exactly symmetric mesh (drawn at the bottom)'
+""" % (fam, d, d, d))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--work", required=True)
@@ -358,94 +466,42 @@ def main():
         loads = [v["reference"] for k, v in json.load(open(path))["loads"].items() if k.startswith("random:")]
         return median([r["relative_error"] for r in loads]), median([r["l2_rel_floor"] for r in loads])
     se = []
-    def add_row(kind, scene, tets, static_s, dynamic_tag, median_random, named, accuracy_tag=""):
+    def add_row(family, kind, scene, tets, static_s, dynamic_tag, median_random, named, accuracy_tag=""):
         dyn_s, dyn_l2 = dynamic(dynamic_tag)
         error, floor = accuracy(accuracy_tag)
-        se.append({"kind": kind, "scene": scene, "tets": tets, "static_solve_s": static_s,
+        se.append({"family": family, "kind": kind, "scene": scene, "tets": tets, "static_solve_s": static_s,
                    "dynamic_1s_s": dyn_s, "dynamic_run_l2_rel": dyn_l2, "median_l2_rel_random": median_random,
                    "geomean_l2_rel_named": geomean(list(named.values())),
                    "median_relative_error_random": error, "median_l2_rel_floor_random": floor})
-    for r in (r for r in table if r["family"] == "cuboid"):
+    for r in (r for r in table if r["family"] in SPEED_ERROR_FAMILIES):
         static_s = r["factorization_s"] + r["solve1_s"]
         named_b = {k[7:-7]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_before")}
-        add_row("refined (s = 1)", r["scene"], r["tets"], static_s, r["scene"] + ".dyn",
+        add_row(r["family"], "refined (s = 1)", r["scene"], r["tets"], static_s, r["scene"] + ".dyn",
                 r["median_l2_rel_random_before"], named_b, r["scene"] + ".accuracy")
         if r["max_iterations"] > 20:  # the coarse meshes, optimized to convergence (or to the cap of 500 / 50)
             named_a = {k[7:-6]: v for k, v in r.items() if k.startswith("l2_rel_") and k.endswith("_after")}
-            add_row("optimized", r["scene"], r["tets"], static_s, r["scene"] + ".dynopt",
+            add_row(r["family"], "optimized", r["scene"], r["tets"], static_s, r["scene"] + ".dynopt",
                     r["median_l2_rel_random_after"], named_a, r["scene"] + ".accuracy_opt")
     mr = os.path.join(rep, "mirror_runs.txt")
     for name in (open(mr).read().split() if os.path.exists(mr) else []):
         ev = json.load(open(os.path.join(rep, name + ".eval.json")))
         k = read_kv(os.path.join(rep, name + ".solve.txt"))
         named, rand = load_metrics(ev["loads"], None)
-        add_row("mirrored (exactly symmetric)", name, ev["scene"]["tets"],
+        add_row(name.split("_mirror")[0], "mirrored (exactly symmetric)", name, ev["scene"]["tets"],
                 k["factorization_seconds"] + k["solve1_seconds"], name + ".dyn", median(rand), named)
     write_csv(os.path.join(out, "speed_error.csv"), se,
-              ["kind", "scene", "tets", "static_solve_s", "dynamic_1s_s", "median_l2_rel_random",
+              ["family", "kind", "scene", "tets", "static_solve_s", "dynamic_1s_s", "median_l2_rel_random",
                "geomean_l2_rel_named", "dynamic_run_l2_rel", "median_relative_error_random",
                "median_l2_rel_floor_random"])
-    md.append("\n## Speed against error (cuboid; asymmetry l2_rel on the boundary samples of Omega_1)\n")
-    md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
-              "median of 3); static loads: down_ends, outward (geometric mean of the two) and random:1001..1020 "
-              "(median). 1 s dynamics = wall time of `symmat_simulate --model=linear --duration=1 "
-              "--scenario=impulse` (implicit Euler, h = 0.01, one factorization, 100 steps; mesh reading and "
-              "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run. "
-              "Error = `symmat_eval --reference_mesh` against the mirrored mesh of 426k tets (meshes with h "
-              "at least twice the reference's): the volume-weighted nodal error of the random loads' "
-              "displacements, and the floor of the measurement (the l2_rel of the reference answer "
-              "interpolated at the mesh's nodes), medians over the random loads.\n")
-    md.append("| kind | scene | tets | static solve s | 1 s dynamics s | median l2_rel random | geomean l2_rel named | dynamics run l2_rel | error vs reference | floor of l2_rel |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|")
-    for r in se:
-        md.append("| %s | %s | %d | %.4f | %.2f | %.3e | %.3e | %.3e | %s | %s |" % (
-            r["kind"], r["scene"], r["tets"], r["static_solve_s"], r["dynamic_1s_s"], r["median_l2_rel_random"],
-            r["geomean_l2_rel_named"], r["dynamic_run_l2_rel"],
-            "" if math.isnan(r["median_relative_error_random"]) else "%.1f%%" % (100 * r["median_relative_error_random"]),
-            "" if math.isnan(r["median_l2_rel_floor_random"]) else "%.2e" % r["median_l2_rel_floor_random"]))
-    refined = [r for r in se if r["kind"].startswith("refined")]
-    md.append("")
     answers = []
-    fit_static = fit_loglog([r["tets"] for r in refined], [r["static_solve_s"] for r in refined])
-    dyn_refined = [r for r in refined if not math.isnan(r["dynamic_1s_s"])]
-    fit_dynamic = fit_loglog([r["tets"] for r in dyn_refined], [r["dynamic_1s_s"] for r in dyn_refined]) if len(dyn_refined) >= 2 else None
-    for metric, label, time_key, fit_t in (
-            ("median_l2_rel_random", "held-out random loads", "static_solve_s", fit_static),
-            ("geomean_l2_rel_named", "named loads", "static_solve_s", fit_static),
-            ("dynamic_run_l2_rel", "1 s dynamic run", "dynamic_1s_s", fit_dynamic)):
-        rows = [r for r in refined if not math.isnan(r[metric])]
-        fit_e = fit_loglog([r["tets"] for r in rows], [r[metric] for r in rows]) if len(rows) >= 2 else None
-        if not fit_e or not fit_t:
+    for fam in SPEED_ERROR_FAMILIES:
+        rows_f = [r for r in se if r["family"] == fam]
+        if not rows_f:
             continue
-        kind = "dynamic run time" if time_key == "dynamic_1s_s" else "static solve time"
-        md.append("- Refinement, %s: l2_rel ~ tets^%.3f (%s ~ tets^%.2f), fitted on %d..%d tets." % (
-            label, fit_e[1], kind, fit_t[1], min(r["tets"] for r in rows), max(r["tets"] for r in rows)))
-        for o in [r for r in se if r["kind"] == "optimized"]:
-            target = o[metric]
-            if math.isnan(target):
-                continue
-            if fit_e[1] >= 0:
-                md.append("  - refinement does not reduce this asymmetry at all in the measured range")
-                continue
-            need = math.exp((math.log(target) - fit_e[0]) / fit_e[1])
-            solve_need = math.exp(fit_t[0] + fit_t[1] * math.log(need))
-            # Both ends from the fit: a single solve-time sample on a loaded machine is noisy.
-            solve_coarse_fit = math.exp(fit_t[0] + fit_t[1] * math.log(o["tets"]))
-            maxt = max(r["tets"] for r in refined)
-            answers.append({"metric": metric, "optimized_scene": o["scene"], "optimized_tets": o["tets"],
-                            "optimized_l2_rel": target, "refined_tets_needed": need,
-                            "element_ratio": need / o["tets"], "solve_s_optimized": o[time_key],
-                            "solve_s_optimized_fit": solve_coarse_fit, "solve_s_needed": solve_need,
-                            "solve_time_ratio": solve_need / solve_coarse_fit,
-                            "extrapolated": "yes" if need > maxt else "no"})
-            md.append("  - to match the optimized %s (%d tets, l2_rel %.3e), plain refinement needs about %.3g tets = "
-                      "**%.3gx the elements** and **%.3gx the %s** (fitted: %.3g s vs %.3g s; "
-                      "measured on the coarse mesh %.3g s)%s." % (
-                          o["scene"], o["tets"], target, need, need / o["tets"], solve_need / solve_coarse_fit, kind,
-                          solve_need, solve_coarse_fit, o[time_key],
-                          ", extrapolated beyond the largest mesh measured (%d tets)" % maxt if need > maxt else ""))
+        md.extend(speed_error_section(fam, rows_f, answers))
+        plot_speed_error(fam, rows_f, os.path.join(args.work, "plot"), out)
     write_csv(os.path.join(out, "speed_error_answer.csv"), answers,
-              ["metric", "optimized_scene", "optimized_tets", "optimized_l2_rel", "refined_tets_needed",
+              ["family", "metric", "optimized_scene", "optimized_tets", "optimized_l2_rel", "refined_tets_needed",
                "element_ratio", "solve_s_optimized", "solve_s_optimized_fit", "solve_s_needed", "solve_time_ratio", "extrapolated"])
 
     # ---- Plots ----------------------------------------------------------------------------------
@@ -477,40 +533,6 @@ set ylabel 'peak RSS (MB)'
 set title 'symmat_optimize peak resident memory (/usr/bin/time -v)'
 plot %s
 """ % plots)
-    kinds = [("refined (s = 1)", "refined"), ("optimized", "optimized"), ("mirrored (exactly symmetric)", "mirrored")]
-    for kind, short in kinds:
-        with open(os.path.join(dat, "se_%s.dat" % short), "w") as f:
-            for r in sorted((r for r in se if r["kind"] == kind), key=lambda r: r["tets"]):
-                # A mirrored mesh's asymmetry is round-off (~1e-14): draw it at the bottom of the axis.
-                f.write("%d %g %g %g %g %g\n" % (r["tets"], r["static_solve_s"], max(r["median_l2_rel_random"], 1.2e-3),
-                                                 max(r["geomean_l2_rel_named"], 1.2e-3), r["dynamic_1s_s"],
-                                                 max(r["dynamic_run_l2_rel"], 1.2e-3)))
-    gnuplot(os.path.join(out, "speed_error.png"), "1000,650", """set logscale xy
-set yrange [1e-3:0.2]
-set grid
-set key right top
-set format y '%%.0e'
-set xlabel 'static solve time: factorization + 1 solve (s)'
-set ylabel 'asymmetry l2_rel'
-set title 'cuboid: static asymmetry against solve cost (2 cores)'
-plot '%s/se_refined.dat' u 2:3 w lp pt 7 t 'refined, median random held-out', \\
-     '%s/se_refined.dat' u 2:4 w lp pt 5 t 'refined, named loads (geomean)', \\
-     '%s/se_optimized.dat' u 2:3 w p pt 9 ps 2 t 'optimized, median random held-out', \\
-     '%s/se_optimized.dat' u 2:4 w p pt 11 ps 2 t 'optimized, named loads', \\
-     '%s/se_mirrored.dat' u 2:3 w p pt 13 ps 2 t 'mirrored symmetric mesh (l2_rel ~1e-14, drawn at the bottom)'
-""" % (dat, dat, dat, dat, dat))
-    gnuplot(os.path.join(out, "speed_error_dynamic.png"), "1000,650", """set logscale xy
-set yrange [1e-3:1]
-set grid
-set key right top
-set format y '%%.0e'
-set xlabel 'wall time of a 1 s linear implicit-Euler run, symmat_simulate (s)'
-set ylabel 'run l2_rel of the motion'
-set title 'cuboid: asymmetry of a 1 s dynamic run (impulse, free vibration) against its cost (2 cores)'
-plot '%s/se_refined.dat' u 5:6 w lp pt 7 t 'refined (s = 1)', \\
-     '%s/se_optimized.dat' u 5:6 w p pt 9 ps 2 t 'optimized coarse mesh', \\
-     '%s/se_mirrored.dat' u 5:6 w p pt 13 ps 2 t 'mirrored symmetric mesh (drawn at the bottom)'
-""" % (dat, dat, dat))
 
     # ---- Held-out asymmetry against a time budget ------------------------------------------
     if budget:
