@@ -12,6 +12,7 @@
 //   symmat_optimize --solver=trust_region --scene=scenes/cuboid_1k.json
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -48,10 +49,14 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30,
              "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
+DEFINE_string(end_pull_guards, "10,15,20,30,35,45,60",
+              "Guard loads outward:P, radial pulls on the outer P percent of the distance from "
+              "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped). "
+              "'none': no end-pull guards.");
 DEFINE_string(guard_loads, "",
-              "Loads that must not get more asymmetric than at s = 1, comma-separated load names "
-              "(e.g. outward, "
-              "band:6, tip:3); a hinge penalty keeps them (lbfgsb). Empty: none.");
+              "Further loads that must not get more asymmetric than at s = 1, comma-separated "
+              "load names (e.g. outward, band:6, tip:3); a hinge penalty keeps them (lbfgsb). "
+              "Empty: none.");
 DEFINE_double(guard_weight, 1.0, "Weight of the hinge penalty on the guard loads.");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_double(force_compression, 1e-6,
@@ -133,6 +138,21 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   std::stringstream guard_list(FLAGS_guard_loads);
   for (std::string name; std::getline(guard_list, name, ',');) {
     if (!name.empty()) options->guard_loads.push_back(name);
+  }
+  options->end_pull_guards.clear();
+  if (FLAGS_end_pull_guards != "none") {
+    std::stringstream percents(FLAGS_end_pull_guards);
+    for (std::string token; std::getline(percents, token, ',');) {
+      const bool digits = !token.empty() && token.size() <= 3 &&
+                          token.find_first_not_of("0123456789") == std::string::npos;
+      const int percent = digits ? std::atoi(token.c_str()) : 0;
+      if (percent < 1 || percent > 100) {
+        return *error = "--end_pull_guards: '" + token +
+                        "' is not a percentage in 1..100 (expected e.g. 10,20,30 or none)",
+               false;
+      }
+      options->end_pull_guards.push_back(percent);
+    }
   }
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
@@ -237,8 +257,20 @@ int main(int argc, char** argv) {
               result.summary.initial_objective, result.summary.final_objective,
               result.final_asymmetry, result.final_regularizer, result.s.minCoeff(),
               result.s.maxCoeff());
-  for (size_t j = 0; j < options.guard_loads.size(); ++j) {
-    std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", options.guard_loads[j].c_str(),
+  if (options.solver == StiffnessSolver::kTrustRegion && !options.end_pull_guards.empty()) {
+    std::printf(
+        "note: the trust-region solver has no guard penalty; the end-pull guards are off\n");
+  }
+  for (const int percent : options.end_pull_guards) {
+    const std::string name = "outward:" + std::to_string(percent);
+    if (options.solver == StiffnessSolver::kLbfgsb &&
+        std::find(result.guard_names.begin(), result.guard_names.end(), name) ==
+            result.guard_names.end()) {
+      std::printf("note: end-pull guard %s skipped: it loads only fixed nodes\n", name.c_str());
+    }
+  }
+  for (size_t j = 0; j < result.guard_names.size(); ++j) {
+    std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),
                 result.guard_ratios[j]);
   }
   if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
@@ -253,7 +285,7 @@ int main(int argc, char** argv) {
                       {"message", result.summary.message},
                       {"success", result.summary.success},
                       {"factor_nnz", result.factor_nnz}};
-  report["guard_loads"] = options.guard_loads;
+  report["guard_loads"] = result.guard_names;
   report["training"] = {
       {"num_forces", result.compression.num_before},
       {"compressed_forces", result.compression.num_after},
@@ -289,8 +321,8 @@ int main(int argc, char** argv) {
     std::printf("%-14s %12.4e %12.4e %8.2fx   %12.4e %12.4e %9.2fx\n", names[j].c_str(),
                 before[j].boundary.l2_rel, after[j].boundary.l2_rel, ratio,
                 before[j].boundary.mean_rel, after[j].boundary.mean_rel, ratio_all);
-    const bool guarded = std::find(options.guard_loads.begin(), options.guard_loads.end(),
-                                   names[j]) != options.guard_loads.end();
+    const bool guarded = std::find(result.guard_names.begin(), result.guard_names.end(),
+                                   names[j]) != result.guard_names.end();
     report["loads"][names[j]] = {{"held_out", (j >= num_named || !train_on_loads) && !guarded},
                                  {"before", cli::EvaluationToJson(before[j])},
                                  {"after", cli::EvaluationToJson(after[j])},

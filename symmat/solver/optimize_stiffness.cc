@@ -29,6 +29,43 @@ Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, co
   return S * selector;
 }
 
+// The guard loads on the free dofs (num_free by L) and their names: the end pulls of
+// options.end_pull_guards that load a free dof (L-BFGS-B only), then options.guard_loads.
+bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
+                     Eigen::MatrixXd* guards, std::vector<std::string>* names, std::string* error) {
+  std::vector<std::string> pulls;
+  if (options.solver == StiffnessSolver::kLbfgsb) {
+    for (int percent : options.end_pull_guards)
+      pulls.push_back("outward:" + std::to_string(percent));
+  }
+  Eigen::MatrixXd pull_forces, user_forces;
+  if (!DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
+                            setup.boundary_areas(), &pull_forces, error)) {
+    *error = "end-pull guards: " + *error;
+    return false;
+  }
+  if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(), setup.nodal_volumes(),
+                            setup.boundary_areas(), &user_forces, error)) {
+    *error = "guard loads: " + *error;
+    return false;
+  }
+  pull_forces = RestrictRows(setup.dofs(), pull_forces);
+  user_forces = RestrictRows(setup.dofs(), user_forces);
+  names->clear();
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index j = 0; j < pull_forces.cols(); ++j) {
+    if (pull_forces.col(j).squaredNorm() > 0) {
+      kept.push_back(j);
+      names->push_back(pulls[j]);
+    }
+  }
+  names->insert(names->end(), options.guard_loads.begin(), options.guard_loads.end());
+  guards->resize(pull_forces.rows(), static_cast<Eigen::Index>(names->size()));
+  for (size_t k = 0; k < kept.size(); ++k) guards->col(k) = pull_forces.col(kept[k]);
+  guards->rightCols(user_forces.cols()) = user_forces;
+  return true;
+}
+
 bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
                     const StiffnessOptimizationOptions& options,
                     StiffnessOptimizationResult* result, std::string* error) {
@@ -228,15 +265,9 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   const auto opt_start = std::chrono::steady_clock::now();
   AsymmetryEnergy energy(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
                          result->training.F, result->training.weights);
-  if (!options.guard_loads.empty()) {
-    Eigen::MatrixXd guards;
-    if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(),
-                              setup.nodal_volumes(), setup.boundary_areas(), &guards, error)) {
-      *error = "guard loads: " + *error;
-      return false;
-    }
-    energy.SetGuardLoads(RestrictRows(setup.dofs(), guards), options.guard_weight);
-  }
+  Eigen::MatrixXd guards;
+  if (!BuildGuardLoads(setup, options, &guards, &result->guard_names, error)) return false;
+  if (guards.cols() > 0) energy.SetGuardLoads(guards, options.guard_weight);
   if (!energy.Initialize(error)) return false;
   result->factor_nnz = energy.factor_nnz();
   const Regularizer regularizer(setup.tet_volumes());

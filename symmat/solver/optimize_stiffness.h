@@ -42,11 +42,21 @@ struct StiffnessOptimizationOptions {
   // weighted by its relative asymmetry; the group's share of F(1) is probe_share (the modes' is 1).
   int num_probe_loads = 30;
   double probe_share = 1.0;
-  // Guard loads (named loads, symmetric_loads.h; L-BFGS-B only), none of which may get more
-  // asymmetric than at s = 1: the hinge penalty of AsymmetryEnergy::SetGuardLoads with weight
-  // guard_weight (0: their ratios are reported, not enforced).
+  // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
+  // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
+  // enforced). L-BFGS-B only: the trust region's residual form has no guard penalty.
+  //
+  // End-pull guards (by default): the loads outward:P, radial pulls on the outer P percent of the
+  // distance from the plane or axis, for each P of end_pull_guards. Without them the material
+  // trades these stretch loads for the bending ones, and the pull on the ends got more
+  // asymmetric on 4 of our 21 scenes; they hold one another (a pull between two guarded ones
+  // stays in check), so 25, the named load `outward`, is left out and stays a held-out check
+  // (BUILD_NOTES.md, "End-pull guards"). A pull that loads no free dof (fixed ends) is skipped;
+  // the trust-region solver skips them all.
+  std::vector<int> end_pull_guards = {10, 15, 20, 30, 35, 45, 60};
+  // Further guard loads (named loads, symmetric_loads.h), e.g. loads a user knows matter.
   std::vector<std::string> guard_loads;
-  double guard_weight = 0;
+  double guard_weight = 1.0;
   double weight_reg = 0.1;
   double s_min = 0.01;
   double s_max = 1.0;
@@ -82,8 +92,10 @@ struct StiffnessOptimizationResult {
   double final_asymmetry = 0;  // F(s)/F(1) at the result
   double final_regularizer = 0;
   int64_t factor_nnz = 0;
-  // The guard loads at the result: A_j(s) / A_j(1) and the penalty P(s) (final_asymmetry is F
-  // alone; the objective is final_asymmetry + w_r final_regularizer + w_g final_guard_penalty).
+  // The guard loads used (the end pulls kept, then guard_loads), their A_j(s) / A_j(1) at the
+  // result, and the penalty P(s) (final_asymmetry is F alone; the objective is
+  // final_asymmetry + w_r final_regularizer + w_g final_guard_penalty).
+  std::vector<std::string> guard_names;
   Eigen::VectorXd guard_ratios;
   double final_guard_penalty = 0;
 };

@@ -52,11 +52,40 @@ FixedSet ComputeFixedSet(const TetMesh& mesh, const SymmetryGroup& group) {
   return fs;
 }
 
-// 0 below 3/4 of the largest distance from the fixed set, 1 at it, smooth in between.
-double EndsRamp(const FixedSet& fs, const Eigen::Vector3d& x) {
+bool ParseSeed(const std::string& text, unsigned* seed) {
+  if (text.empty() || text.size() > 9) return false;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  *seed = static_cast<unsigned>(std::strtoul(text.c_str(), nullptr, 10));
+  return true;
+}
+
+// 0 below 1 - extent of the largest distance from the fixed set, 1 at it, smooth in between.
+double EndsRamp(const FixedSet& fs, double extent, const Eigen::Vector3d& x) {
   const double d = (fs.normal_projector * (x - fs.centre)).norm() / fs.max_distance;
-  const double t = std::clamp((d - 0.75) / 0.25, 0.0, 1.0);
+  const double t = std::clamp((d - (1 - extent)) / extent, 0.0, 1.0);
   return t * t * (3 - 2 * t);
+}
+
+// Splits an end load's name "down_ends", "outward" or "spin", optionally with ":P" (P in 1..100:
+// the outer P percent of the distance), into *base and *extent (0.25 without P). False for other
+// names; true with *extent = -1 and *error set for a bad P.
+bool ParseEndLoad(const std::string& name, std::string* base, double* extent, std::string* error) {
+  const size_t colon = name.find(':');
+  const std::string stem = name.substr(0, colon);
+  if (stem != "down_ends" && stem != "outward" && stem != "spin") return false;
+  *base = stem;
+  *extent = 0.25;
+  if (colon == std::string::npos) return true;
+  unsigned percent = 0;
+  if (!ParseSeed(name.substr(colon + 1), &percent) || percent < 1 || percent > 100) {
+    *error = "load '" + name + "': expected " + stem + ":P with P in 1..100";
+    *extent = -1;
+  } else {
+    *extent = percent / 100.0;
+  }
+  return true;
 }
 
 // The symmetrization (1/|G|) sum_g T_g phi(g^{-1} x) of any density phi: a symmetric density.
@@ -174,15 +203,6 @@ LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k)
   });
 }
 
-bool ParseSeed(const std::string& text, unsigned* seed) {
-  if (text.empty() || text.size() > 9) return false;
-  for (char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  *seed = static_cast<unsigned>(std::strtoul(text.c_str(), nullptr, 10));
-  return true;
-}
-
 }  // namespace
 
 bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
@@ -235,27 +255,31 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   const FixedSet fs = ComputeFixedSet(mesh, group);
   load->name = name;
   const Eigen::Vector3d down(0, 0, -1);
+  std::string end_load;  // down_ends, outward or spin, over the outer `extent` of the distance
+  double extent = 0;
+  if (ParseEndLoad(name, &end_load, &extent, error) && extent < 0) return false;
   if (name == "gravity") {
     load->density = [down](const Eigen::Vector3d&) { return down; };
-  } else if (name == "down_ends") {
-    load->density = [fs, down](const Eigen::Vector3d& x) {
-      return Eigen::Vector3d(EndsRamp(fs, x) * down);
+  } else if (end_load == "down_ends") {
+    load->density = [fs, extent, down](const Eigen::Vector3d& x) {
+      return Eigen::Vector3d(EndsRamp(fs, extent, x) * down);
     };
-  } else if (name == "outward") {
-    load->density = [fs](const Eigen::Vector3d& x) {
+  } else if (end_load == "outward") {
+    load->density = [fs, extent](const Eigen::Vector3d& x) {
       const Eigen::Vector3d r = fs.normal_projector * (x - fs.centre);
-      const double ramp = EndsRamp(fs, x);
+      const double ramp = EndsRamp(fs, extent, x);
       return ramp > 0 ? Eigen::Vector3d(ramp * r.normalized()) : Eigen::Vector3d::Zero();
     };
-  } else if (name == "spin") {
+  } else if (end_load == "spin") {
     if (fs.axis.isZero()) {
-      *error = "load 'spin' needs a group with a rotation axis; '" + group.Name() + "' has none";
+      *error =
+          "load '" + name + "' needs a group with a rotation axis; '" + group.Name() + "' has none";
       return false;
     }
-    load->density = [fs](const Eigen::Vector3d& x) {
+    load->density = [fs, extent](const Eigen::Vector3d& x) {
       const Eigen::Vector3d radial = fs.normal_projector * (x - fs.centre);
       const Eigen::Vector3d tangent = fs.axis.cross(radial);
-      const double ramp = EndsRamp(fs, x);
+      const double ramp = EndsRamp(fs, extent, x);
       return ramp > 0 ? Eigen::Vector3d(ramp * tangent.normalized()) : Eigen::Vector3d::Zero();
     };
   } else if (name.rfind("random:", 0) == 0) {
@@ -296,8 +320,8 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     load->density = BandLoad(fs, group, k);
   } else {
     *error = "unknown load '" + name +
-             "'; expected gravity, down_ends, outward, spin, random:SEED, surface:SEED, "
-             "bump:SEED, tip:SEED, band:K or all";
+             "'; expected gravity, down_ends, outward, spin (each of the last three optionally "
+             "with :P), random:SEED, surface:SEED, bump:SEED, tip:SEED, band:K or all";
     return false;
   }
   const double defect = LoadSymmetryDefect(mesh, group, load->density);

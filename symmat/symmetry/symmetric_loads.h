@@ -9,6 +9,8 @@
 //              rotation axis (a smooth ramp over the outer quarter of that distance)
 //   outward    away from the plane or axis, on the ends
 //   spin       about the rotation axis, on the ends (rotation groups only)
+//   down_ends:P, outward:P, spin:P   the same over the outer P percent of the distance (P in
+//              1..100; the plain names are P = 25)
 //   random:S   (1/|G|) sum_g T_g phi(g^{-1} x) for a random quadratic polynomial phi, seed S
 //   surface:S  the same density as random:S, as a traction (per unit area) on the boundary
 //   bump:S     a Gaussian bump (width 0.2 of the half bounding-box diagonal) at a random node,

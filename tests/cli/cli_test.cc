@@ -341,6 +341,10 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=outward --solver=trust_region" + kQuick,
                 {"guard loads need the L-BFGS-B solver"});
+  for (const std::string bad : {"0", "101", "x", "10,,20", "2.5"}) {
+    ExpectFailure(kOptimize, Cuboid() + " --end_pull_guards=" + bad + kQuick,
+                  {"--end_pull_guards", "not a percentage in 1..100"});
+  }
 }
 
 TEST_F(CliTest, ASymmetryFlagLeavesOutTheSceneLoadsItDoesNotKeepSymmetric) {

@@ -88,7 +88,8 @@ TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
   EXPECT_NEAR(result.summary.initial_objective, 1.0, 1e-12);
   EXPECT_LT(result.summary.final_objective, 0.7 * result.summary.initial_objective);
   EXPECT_LT(result.final_asymmetry, 0.7);
-  EXPECT_NEAR(result.final_asymmetry + options.weight_reg * result.final_regularizer,
+  EXPECT_NEAR(result.final_asymmetry + options.weight_reg * result.final_regularizer +
+                  options.guard_weight * result.final_guard_penalty,
               result.summary.final_objective, 1e-9);
   EXPECT_EQ(result.training.F.cols(), 10 + 5);  // modes and probe loads
   const std::vector<double> before = HeldOutAsymmetry(c, Eigen::VectorXd::Ones(c.mesh.num_tets()));
@@ -104,6 +105,7 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   ASSERT_TRUE(c.setup);
   // tip:3 gets more asymmetric in 30 unguarded iterations (its ratio is reported with weight 0).
   StiffnessOptimizationOptions options = FastOptions(30);
+  options.end_pull_guards.clear();
   options.guard_loads = {"tip:3", "band:4"};
   options.guard_weight = 0;
   StiffnessOptimizationResult free_run, guarded;
@@ -123,6 +125,76 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   options.solver = StiffnessSolver::kTrustRegion;
   EXPECT_FALSE(OptimizeStiffness(*c.setup, options, &guarded, &error));
   EXPECT_NE(error.find("guard loads need the L-BFGS-B solver"), std::string::npos) << error;
+}
+
+TEST(OptimizeStiffness, GuardsThePullsOnTheEndsByDefaultAndSkipsThoseOnFixedEnds) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  StiffnessOptimizationOptions options = FastOptions(5);
+  StiffnessOptimizationResult result;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  const std::vector<std::string> pulls = {"outward:10", "outward:15", "outward:20", "outward:30",
+                                          "outward:35", "outward:45", "outward:60"};
+  EXPECT_EQ(result.guard_names, pulls);
+  EXPECT_EQ(result.guard_ratios.size(), 7);
+  // User guard loads come after them.
+  options.guard_loads = {"band:4"};
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  ASSERT_EQ(result.guard_names.size(), 8u);
+  EXPECT_EQ(result.guard_names.back(), "band:4");
+  // Clamped at both ends (x beyond +-1.75 of +-2), the pull on the outer 10% loads no free dof.
+  std::vector<FixedRegion> ends;
+  ASSERT_TRUE(ParseFixedRegions("box:-2.1,-1,-1,-1.75,1,1;box:1.75,-1,-1,2.1,1,1", &ends, &error));
+  const std::unique_ptr<StaticSetup> bridge =
+      StaticSetup::Create(c.mesh, *c.group, ends, c.config.material, nullptr, &error);
+  ASSERT_TRUE(bridge) << error;
+  options.guard_loads.clear();
+  ASSERT_TRUE(OptimizeStiffness(*bridge, options, &result, &error)) << error;
+  EXPECT_EQ(result.guard_names, std::vector<std::string>(pulls.begin() + 1, pulls.end()));
+  // The trust region has no guard penalty: it runs without the end pulls.
+  options.solver = StiffnessSolver::kTrustRegion;
+  options.samples = TrainingSamples::kDomainBoundary;
+  options.training.num_forces = 4;
+  options.max_iterations = 1;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  EXPECT_TRUE(result.guard_names.empty());
+}
+
+// bird_2k with the defaults: after 100 iterations the pull on the wing tips (`outward`, the 25%
+// member of the guarded family, itself not guarded) is 2.5x more asymmetric without the guards
+// and no more asymmetric with them (BUILD_NOTES.md, "End-pull guards").
+TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingWorse) {
+  SceneConfig config;
+  std::string error;
+  ASSERT_TRUE(ReadSceneConfig(testing::ScenePath("bird_2k.json"), &config, &error)) << error;
+  TetMesh mesh;
+  ASSERT_TRUE(ReadMesh(config.mesh_path, &mesh, nullptr, &error)) << error;
+  std::unique_ptr<SymmetryGroup> group;
+  ASSERT_TRUE(ParseSymmetry(config.symmetry, &group, &error)) << error;
+  std::vector<FixedRegion> regions;
+  ASSERT_TRUE(ParseFixedRegions(config.fix, &regions, &error)) << error;
+  const std::unique_ptr<StaticSetup> setup =
+      StaticSetup::Create(mesh, *group, regions, config.material, nullptr, &error);
+  ASSERT_TRUE(setup) << error;
+  Eigen::MatrixXd outward;
+  ASSERT_TRUE(DiscretizeNamedLoads({"outward"}, mesh, *group, setup->nodal_volumes(),
+                                   setup->boundary_areas(), &outward, &error));
+  auto outward_l2_rel = [&](const Eigen::VectorXd& s) {
+    std::vector<LoadEvaluation> evaluation;
+    EXPECT_TRUE(EvaluateLoads(*setup, s, outward, &evaluation, &error)) << error;
+    return evaluation[0].boundary.l2_rel;
+  };
+  const double before = outward_l2_rel(Eigen::VectorXd::Ones(mesh.num_tets()));
+  StiffnessOptimizationOptions options;
+  options.max_iterations = 100;
+  options.progress = false;
+  StiffnessOptimizationResult guarded, unguarded;
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &guarded, &error)) << error;
+  options.end_pull_guards.clear();
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &unguarded, &error)) << error;
+  EXPECT_GT(outward_l2_rel(unguarded.s), 2 * before);
+  EXPECT_LT(outward_l2_rel(guarded.s), before);
 }
 
 TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {

@@ -241,6 +241,40 @@ TEST(MakeSymmetricLoad, PutsTheEndLoadsOnlyOnTheOuterQuarter) {
   EXPECT_LT(outward.density({-0.95, 0, 0}).x(), 0);
 }
 
+TEST(MakeSymmetricLoad, ReachesOverTheOuterPPercentOfTheDistanceForAnEndLoadWithP) {
+  const TetMesh mesh = testing::MirroredHalfBox();  // x in [-1, 1]: distance from the plane |x|
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  auto load = [&](const std::string& name) {
+    SymmetricLoad l;
+    std::string error;
+    EXPECT_TRUE(MakeSymmetricLoad(name, mesh, mirror, &l, &error)) << name << ": " << error;
+    return l;
+  };
+  // The plain names are P = 25.
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  for (const std::string base : {"down_ends", "outward"}) {
+    EXPECT_EQ(DiscretizeLoad(mesh, load(base).density, volumes),
+              DiscretizeLoad(mesh, load(base + ":25").density, volumes))
+        << base;
+  }
+  // outward:P is zero below 1 - P / 100 of the largest distance, full at it, pointing away from
+  // the plane.
+  const double d_max = mesh.V.col(0).cwiseAbs().maxCoeff();
+  for (const int percent : {5, 10, 60, 100}) {
+    const SymmetricLoad pull = load("outward:" + std::to_string(percent));
+    const double start = (1 - percent / 100.0) * d_max;
+    if (percent < 100) EXPECT_EQ(pull.density({start - 0.01, 0.2, 0}).norm(), 0.0) << percent;
+    EXPECT_GT(pull.density({start + 0.5 * percent / 100.0 * d_max, 0.2, 0}).x(), 0.0) << percent;
+    EXPECT_NEAR(pull.density({d_max, 0.2, 0}).x(), 1.0, 1e-12) << percent;
+    EXPECT_NEAR(pull.density({-d_max, 0.2, 0}).x(), -1.0, 1e-12) << percent;
+  }
+  for (const std::string bad : {"outward:0", "outward:101", "outward:x", "outward:", "spin:2.5"}) {
+    const std::string base = bad.substr(0, bad.find(':'));
+    EXPECT_TRUE(HasText(LoadError(bad, mesh, mirror), "expected " + base + ":P with P in 1..100"))
+        << bad;
+  }
+}
+
 TEST(MakeSymmetricLoad, CentresTipLoadsInTheOuterQuarter) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
