@@ -57,7 +57,7 @@ DEFINE_string(guard_loads, "",
               "Further loads that must not get more asymmetric than at s = 1, comma-separated "
               "load names (e.g. outward, band:6, tip:3); a hinge penalty keeps them (lbfgsb). "
               "Empty: none.");
-DEFINE_double(guard_weight, 1.0, "Weight of the hinge penalty on the guard loads.");
+DEFINE_double(guard_weight, 0.3, "Weight of the hinge penalty on the guard loads.");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_double(force_compression, 1e-6,
               "Keep the directions of the training forces that carry a share 1 - this of the "

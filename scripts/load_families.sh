@@ -3,12 +3,15 @@
 # the band loads (band:0..8), bumps with seeds training never uses (bump:1001..1010), narrow
 # bumps on the tips (tip:1001..1010) and random tractions on the boundary (surface:1001..1010). Prints, per scene and family, the median and worst l2_rel
 # reduction and how many loads got worse.
-#   scripts/load_families.sh [OUT_DIR] [SCENE...]
+#   scripts/load_families.sh [OUT_DIR] [SCENE...] [-- extra symmat_optimize flags...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/load_families}
 shift || true
-scenes=("$@")
+scenes=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do scenes+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+flags=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(cuboid_5k cross_2k fan5_3k bird_2k star3_graded_2k star6_graded_4k gear5_graded_5k gear5_dihedral_5k bracket_graded_3k star7_tilted_4k bracket_oblique_2k star2_graded_3k star8_graded_7k dumbbell_tetgen_4k)
 bin=build/bin/symmat_optimize
 [ -x "$bin" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
@@ -17,7 +20,7 @@ mkdir -p "$out"
 loads=$(python3 -c "print(','.join(['band:all'] + ['bump:%d' % k for k in range(1001, 1011)] + ['tip:%d' % k for k in range(1001, 1011)] + ['surface:%d' % k for k in range(1001, 1011)]))")
 for s in "${scenes[@]}"; do
   echo "== $s" >&2
-  "$bin" --scene="scenes/$s.json" --progress=false --load="$loads" --num_held_out=0 --report="$out/$s.json" \
+  "$bin" --scene="scenes/$s.json" --progress=false --load="$loads" --num_held_out=0 --report="$out/$s.json" "${flags[@]}" \
     > "$out/$s.log" 2>&1 || { echo "symmat_optimize failed on $s, see $out/$s.log" >&2; exit 1; }
 done
 python3 benchmarks/acceptance/families_table.py "$out" "${scenes[@]}"

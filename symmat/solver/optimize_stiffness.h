@@ -56,7 +56,7 @@ struct StiffnessOptimizationOptions {
   std::vector<int> end_pull_guards = {10, 15, 20, 30, 35, 45, 60};
   // Further guard loads (named loads, symmetric_loads.h), e.g. loads a user knows matter.
   std::vector<std::string> guard_loads;
-  double guard_weight = 1.0;
+  double guard_weight = 0.3;
   double weight_reg = 0.1;
   double s_min = 0.01;
   double s_max = 1.0;
