@@ -49,10 +49,11 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30,
              "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
-DEFINE_string(end_pull_guards, "10,15,20,30,35,45,60",
+DEFINE_string(end_pull_guards, "none",
               "Guard loads outward:P, radial pulls on the outer P percent of the distance from "
-              "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped). "
-              "'none': no end-pull guards.");
+              "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped); "
+              "'default' for the measured set 10,15,20,30,35,45,60 (BUILD_NOTES.md); 'none': no "
+              "end-pull guards.");
 DEFINE_string(guard_loads, "",
               "Further loads that must not get more asymmetric than at s = 1, comma-separated "
               "load names (e.g. outward, band:6, tip:3); a hinge penalty keeps them (lbfgsb). "
@@ -140,7 +141,9 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
     if (!name.empty()) options->guard_loads.push_back(name);
   }
   options->end_pull_guards.clear();
-  if (FLAGS_end_pull_guards != "none") {
+  if (FLAGS_end_pull_guards == "default") {
+    options->end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
+  } else if (FLAGS_end_pull_guards != "none") {
     std::stringstream percents(FLAGS_end_pull_guards);
     for (std::string token; std::getline(percents, token, ',');) {
       const bool digits = !token.empty() && token.size() <= 3 &&
@@ -148,7 +151,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
       const int percent = digits ? std::atoi(token.c_str()) : 0;
       if (percent < 1 || percent > 100) {
         return *error = "--end_pull_guards: '" + token +
-                        "' is not a percentage in 1..100 (expected e.g. 10,20,30 or none)",
+                        "' is not a percentage in 1..100 (expected e.g. 10,20,30, default or none)",
                false;
       }
       options->end_pull_guards.push_back(percent);

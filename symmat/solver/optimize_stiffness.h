@@ -46,14 +46,16 @@ struct StiffnessOptimizationOptions {
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
   // enforced). L-BFGS-B only: the trust region's residual form has no guard penalty.
   //
-  // End-pull guards (by default): the loads outward:P, radial pulls on the outer P percent of the
-  // distance from the plane or axis, for each P of end_pull_guards. Without them the material
-  // trades these stretch loads for the bending ones, and the pull on the ends got more
-  // asymmetric on 4 of our 21 scenes; they hold one another (a pull between two guarded ones
-  // stays in check), so 25, the named load `outward`, is left out and stays a held-out check
-  // (BUILD_NOTES.md, "End-pull guards"). A pull that loads no free dof (fixed ends) is skipped;
-  // the trust-region solver skips them all.
-  std::vector<int> end_pull_guards = {10, 15, 20, 30, 35, 45, 60};
+  // End-pull guards (opt-in): the loads outward:P, radial pulls on the outer P percent of the
+  // distance from the plane or axis, for each P of end_pull_guards; kEndPullGuards is the set we
+  // measured. Without them the material trades these stretch loads for the bending ones, and the
+  // pull on the ends gets more asymmetric on 4 of our 21 scenes; with them none does, but the
+  // mass step gains less and some runs no longer converge early (BUILD_NOTES.md, "End-pull
+  // guards"). They hold one another (a pull between two guarded ones stays in check), so 25, the
+  // named load `outward`, is left out and stays a held-out check. A pull that loads no free dof
+  // (fixed ends) is skipped; the trust-region solver skips them all.
+  static inline const std::vector<int> kEndPullGuards = {10, 15, 20, 30, 35, 45, 60};
+  std::vector<int> end_pull_guards;
   // Further guard loads (named loads, symmetric_loads.h), e.g. loads a user knows matter.
   std::vector<std::string> guard_loads;
   double guard_weight = 0.3;

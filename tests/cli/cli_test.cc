@@ -527,6 +527,25 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
 
+TEST_F(CliTest, EndPullGuardsAreOptInAndDefaultNamesTheMeasuredSet) {
+  const std::string quick =
+      " --num_forces=8 --num_probe_loads=4 --num_held_out=0 "
+      "--max_iterations=3 --progress=false --report=" +
+      Quote(Path("r.json"));
+  RunResult r = RunProgram(kOptimize, Cuboid() + quick);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(nlohmann::json::parse(ReadFile(Path("r.json")))["guard_loads"].empty());
+  r = RunProgram(kOptimize, Cuboid() + quick + " --end_pull_guards=default --guard_loads=band:4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json report = nlohmann::json::parse(ReadFile(Path("r.json")));
+  EXPECT_EQ(report["guard_loads"],
+            nlohmann::json({"outward:10", "outward:15", "outward:20", "outward:30", "outward:35",
+                            "outward:45", "outward:60", "band:4"}));
+  EXPECT_TRUE(report["loads"]["outward"]["held_out"].get<bool>());  // 25% is not among them
+  EXPECT_NE(r.output.find("guard load outward:60: asymmetry A(s) / A(1)"), std::string::npos)
+      << r.output;
+}
+
 // --- Determinism of the whole program. ----------------------------------------------------------
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {

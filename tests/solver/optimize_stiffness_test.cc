@@ -105,7 +105,6 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   ASSERT_TRUE(c.setup);
   // tip:3 gets more asymmetric in 30 unguarded iterations (its ratio is reported with weight 0).
   StiffnessOptimizationOptions options = FastOptions(30);
-  options.end_pull_guards.clear();
   options.guard_loads = {"tip:3", "band:4"};
   options.guard_weight = 0;
   StiffnessOptimizationResult free_run, guarded;
@@ -127,10 +126,12 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   EXPECT_NE(error.find("guard loads need the L-BFGS-B solver"), std::string::npos) << error;
 }
 
-TEST(OptimizeStiffness, GuardsThePullsOnTheEndsByDefaultAndSkipsThoseOnFixedEnds) {
+TEST(OptimizeStiffness, GuardsThePullsOnTheEndsAskedForAndSkipsThoseOnFixedEnds) {
   const Cuboid c;
   ASSERT_TRUE(c.setup);
   StiffnessOptimizationOptions options = FastOptions(5);
+  EXPECT_TRUE(options.end_pull_guards.empty());  // opt-in
+  options.end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
   StiffnessOptimizationResult result;
   std::string error;
   ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
@@ -161,9 +162,9 @@ TEST(OptimizeStiffness, GuardsThePullsOnTheEndsByDefaultAndSkipsThoseOnFixedEnds
   EXPECT_TRUE(result.guard_names.empty());
 }
 
-// bird_2k with the defaults: after 100 iterations the pull on the wing tips (`outward`, the 25%
-// member of the guarded family, itself not guarded) is 2.5x more asymmetric without the guards
-// and no more asymmetric with them (BUILD_NOTES.md, "End-pull guards").
+// bird_2k: after 100 iterations the pull on the wing tips (`outward`, the 25% member of the
+// guarded family, itself not guarded) is 2.5x more asymmetric without the end-pull guards and no
+// more asymmetric with them (BUILD_NOTES.md, "End-pull guards").
 TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingWorse) {
   SceneConfig config;
   std::string error;
@@ -189,6 +190,7 @@ TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingW
   StiffnessOptimizationOptions options;
   options.max_iterations = 100;
   options.progress = false;
+  options.end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
   StiffnessOptimizationResult guarded, unguarded;
   ASSERT_TRUE(OptimizeStiffness(*setup, options, &guarded, &error)) << error;
   options.end_pull_guards.clear();
