@@ -264,13 +264,8 @@ int main(int argc, char** argv) {
     std::printf(
         "note: the trust-region solver has no guard penalty; the end-pull guards are off\n");
   }
-  for (const int percent : options.end_pull_guards) {
-    const std::string name = "outward:" + std::to_string(percent);
-    if (options.solver == StiffnessSolver::kLbfgsb &&
-        std::find(result.guard_names.begin(), result.guard_names.end(), name) ==
-            result.guard_names.end()) {
-      std::printf("note: end-pull guard %s skipped: it loads only fixed nodes\n", name.c_str());
-    }
+  for (const std::string& name : result.skipped_end_pulls) {
+    std::printf("note: end-pull guard %s skipped: it loads only fixed nodes\n", name.c_str());
   }
   for (size_t j = 0; j < result.guard_names.size(); ++j) {
     std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),

@@ -30,9 +30,11 @@ Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, co
 }
 
 // The guard loads on the free dofs (num_free by L) and their names: the end pulls of
-// options.end_pull_guards that load a free dof (L-BFGS-B only), then options.guard_loads.
+// options.end_pull_guards that load a free dof (L-BFGS-B only), then options.guard_loads; the
+// end pulls left out go to *skipped.
 bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
-                     Eigen::MatrixXd* guards, std::vector<std::string>* names, std::string* error) {
+                     Eigen::MatrixXd* guards, std::vector<std::string>* names,
+                     std::vector<std::string>* skipped, std::string* error) {
   std::vector<std::string> pulls;
   if (options.solver == StiffnessSolver::kLbfgsb) {
     for (int percent : options.end_pull_guards)
@@ -52,11 +54,14 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
   pull_forces = RestrictRows(setup.dofs(), pull_forces);
   user_forces = RestrictRows(setup.dofs(), user_forces);
   names->clear();
+  skipped->clear();
   std::vector<Eigen::Index> kept;
   for (Eigen::Index j = 0; j < pull_forces.cols(); ++j) {
     if (pull_forces.col(j).squaredNorm() > 0) {
       kept.push_back(j);
       names->push_back(pulls[j]);
+    } else {
+      skipped->push_back(pulls[j]);
     }
   }
   names->insert(names->end(), options.guard_loads.begin(), options.guard_loads.end());
@@ -266,7 +271,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   AsymmetryEnergy energy(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
                          result->training.F, result->training.weights);
   Eigen::MatrixXd guards;
-  if (!BuildGuardLoads(setup, options, &guards, &result->guard_names, error)) return false;
+  if (!BuildGuardLoads(setup, options, &guards, &result->guard_names, &result->skipped_end_pulls,
+                       error)) {
+    return false;
+  }
   if (guards.cols() > 0) energy.SetGuardLoads(guards, options.guard_weight);
   if (!energy.Initialize(error)) return false;
   result->factor_nnz = energy.factor_nnz();

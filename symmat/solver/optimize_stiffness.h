@@ -99,6 +99,8 @@ struct StiffnessOptimizationResult {
   // final_asymmetry + w_r final_regularizer + w_g final_guard_penalty).
   std::vector<std::string> guard_names;
   Eigen::VectorXd guard_ratios;
+  // The end pulls of end_pull_guards left out because they load only fixed nodes.
+  std::vector<std::string> skipped_end_pulls;
   double final_guard_penalty = 0;
 };
 

@@ -153,6 +153,7 @@ TEST(OptimizeStiffness, GuardsThePullsOnTheEndsAskedForAndSkipsThoseOnFixedEnds)
   options.guard_loads.clear();
   ASSERT_TRUE(OptimizeStiffness(*bridge, options, &result, &error)) << error;
   EXPECT_EQ(result.guard_names, std::vector<std::string>(pulls.begin() + 1, pulls.end()));
+  EXPECT_EQ(result.skipped_end_pulls, std::vector<std::string>{"outward:10"});
   // The trust region has no guard penalty: it runs without the end pulls.
   options.solver = StiffnessSolver::kTrustRegion;
   options.samples = TrainingSamples::kDomainBoundary;
