@@ -49,7 +49,7 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30,
              "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
-DEFINE_string(end_pull_guards, "none",
+DEFINE_string(end_pull_guards, "default",
               "Guard loads outward:P, radial pulls on the outer P percent of the distance from "
               "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped); "
               "'default' for the measured set 10,15,20,30,35,45,60 (BUILD_NOTES.md); 'none': no "
@@ -59,6 +59,10 @@ DEFINE_string(guard_loads, "",
               "load names (e.g. outward, band:6, tip:3); a hinge penalty keeps them (lbfgsb). "
               "Empty: none.");
 DEFINE_double(guard_weight, 0.3, "Weight of the hinge penalty on the guard loads.");
+DEFINE_string(guard_activation, "on_violation",
+              "When the guard loads' hinge enters the objective. Options are: always (from "
+              "s = 1), on_violation (after an unguarded run, and only if a guard load got more "
+              "asymmetric there: a second run from its result then keeps them).");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
 DEFINE_double(force_compression, 1e-6,
               "Keep the directions of the training forces that carry a share 1 - this of the "
@@ -135,6 +139,15 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->probe_share = FLAGS_probe_share;
   options->guard_weight = FLAGS_guard_weight;
   if (!(FLAGS_guard_weight >= 0)) return *error = "--guard_weight must be non-negative", false;
+  if (FLAGS_guard_activation == "always") {
+    options->guard_activation = GuardActivation::kAlways;
+  } else if (FLAGS_guard_activation == "on_violation") {
+    options->guard_activation = GuardActivation::kOnViolation;
+  } else {
+    return *error = "--guard_activation: unknown value '" + FLAGS_guard_activation +
+                    "' (expected always or on_violation)",
+           false;
+  }
   options->guard_loads.clear();
   std::stringstream guard_list(FLAGS_guard_loads);
   for (std::string name; std::getline(guard_list, name, ',');) {
@@ -267,6 +280,13 @@ int main(int argc, char** argv) {
   for (const std::string& name : result.skipped_end_pulls) {
     std::printf("note: end-pull guard %s skipped: it loads only fixed nodes\n", name.c_str());
   }
+  if (result.guards_activated) {
+    std::printf("guards: switched on after %d unguarded iterations (a guard load had got more "
+                "asymmetric), from %s\n",
+                result.guard_activation_iteration,
+                result.guards_restarted ? "s = 1 (the hinge made that result worse than s = 1)"
+                                        : "that result");
+  }
   for (size_t j = 0; j < result.guard_names.size(); ++j) {
     std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),
                 result.guard_ratios[j]);
@@ -284,6 +304,10 @@ int main(int argc, char** argv) {
                       {"success", result.summary.success},
                       {"factor_nnz", result.factor_nnz}};
   report["guard_loads"] = result.guard_names;
+  report["guard_activation"] = FLAGS_guard_activation;
+  report["guards_activated"] = result.guards_activated;
+  report["guard_activation_iteration"] = result.guard_activation_iteration;
+  report["guards_restarted"] = result.guards_restarted;
   report["training"] = {
       {"num_forces", result.compression.num_before},
       {"compressed_forces", result.compression.num_after},

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ceres/ceres.h>
@@ -198,6 +199,88 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
   return true;
 }
 
+// L-BFGS-B on F/F(1) + w_r R (+ w_g P with guard loads) from *s, within max_seconds (0: no
+// limit); the progress lines number the iterations from first_iteration and time them from
+// opt_start.
+SolverSummary RunLbfgsb(AsymmetryEnergy& energy, const Regularizer& regularizer,
+                        const StiffnessOptimizationOptions& options,
+                        const Eigen::VectorXd& preconditioner,
+                        std::chrono::steady_clock::time_point opt_start, int first_iteration,
+                        double max_seconds, Eigen::VectorXd* s) {
+  BoundedLbfgsOptions lbfgs;
+  lbfgs.max_iterations = options.max_iterations;
+  lbfgs.max_seconds = max_seconds;
+  lbfgs.memory = options.lbfgs_memory;
+  lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
+  lbfgs.preconditioner = preconditioner;
+  if (options.progress) {
+    // Every iteration up to 10, then every 10th.
+    lbfgs.callback = [opt_start, first_iteration](int iteration, double objective, double pg,
+                                                  int active) {
+      if (iteration > 10 && iteration % 10 != 0) return true;
+      std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
+                   first_iteration + iteration, objective, pg, active, SecondsSince(opt_start));
+      return true;
+    };
+  }
+  const StaticObjective objective(&energy, &regularizer, options.weight_reg);
+  const int num_tets = static_cast<int>(s->size());
+  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(num_tets, options.s_min);
+  const Eigen::VectorXd upper = Eigen::VectorXd::Constant(num_tets, options.s_max);
+  SolverSummary summary = MinimizeWithBounds(objective, lower, upper, lbfgs, s);
+  if (!summary.success && !objective.last_error().empty()) {
+    summary.message += ": " + objective.last_error();
+  }
+  return summary;
+}
+
+// Appends a second run to *first: the counts add up, the history continues with the second run's
+// initial value (the objective it minimizes differs), the message and success are the second's.
+void AppendRun(const SolverSummary& second, SolverSummary* first) {
+  first->iterations += second.iterations;
+  first->evaluations += second.evaluations;
+  first->final_objective = second.final_objective;
+  first->objective_history.insert(first->objective_history.end(),
+                                  second.objective_history.begin(),
+                                  second.objective_history.end());
+  first->seconds += second.seconds;
+  first->success = second.success;
+  first->message = "with the guards on: " + second.message;
+}
+
+// GuardActivation::kOnViolation, after the unguarded run that left result->s: the hinge is
+// zero, with a zero gradient, wherever no guard load is more asymmetric than at s = 1, and there
+// that result stands for the guarded objective too. Otherwise a second run minimizes the
+// guarded objective from the better start of the two: that result, or s = 1 when the hinge
+// makes it worse than s = 1 (a short first run can leave a guard load several times as
+// asymmetric).
+bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer,
+                        const StiffnessOptimizationOptions& options,
+                        const Eigen::VectorXd& preconditioner,
+                        std::chrono::steady_clock::time_point opt_start,
+                        StiffnessOptimizationResult* result, std::string* error) {
+  double value;
+  if (!guarded.Evaluate(result->s, &value, nullptr, error)) return false;
+  const double worst_ratio = guarded.last_guard_ratios().maxCoeff();
+  const bool time_left = options.max_seconds <= 0 || SecondsSince(opt_start) < options.max_seconds;
+  if (!result->summary.success || !time_left || !(worst_ratio > 1.0)) return true;
+  result->guards_activated = true;
+  result->guard_activation_iteration = result->summary.iterations;
+  const double guarded_objective = value + options.weight_reg * regularizer.Value(result->s);
+  result->guards_restarted = guarded_objective > result->summary.initial_objective;
+  if (result->guards_restarted) result->s.setOnes();
+  if (options.progress) {
+    std::fprintf(stderr, "  guards on (the most asymmetric guard load is at %.3f x A(1)), from %s\n",
+                 worst_ratio, result->guards_restarted ? "s = 1" : "the unguarded result");
+  }
+  const double seconds_left =
+      options.max_seconds > 0 ? options.max_seconds - SecondsSince(opt_start) : 0;
+  AppendRun(RunLbfgsb(guarded, regularizer, options, preconditioner, opt_start,
+                      result->summary.iterations, seconds_left, &result->s),
+            &result->summary);
+  return true;
+}
+
 }  // namespace
 
 bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
@@ -268,61 +351,63 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   result->training_seconds = SecondsSince(start);
 
   const auto opt_start = std::chrono::steady_clock::now();
-  AsymmetryEnergy energy(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
-                         result->training.F, result->training.weights);
   Eigen::MatrixXd guards;
   if (!BuildGuardLoads(setup, options, &guards, &result->guard_names, &result->skipped_end_pulls,
                        error)) {
     return false;
   }
-  if (guards.cols() > 0) energy.SetGuardLoads(guards, options.guard_weight);
-  if (!energy.Initialize(error)) return false;
-  result->factor_nnz = energy.factor_nnz();
+  // With weight 0 the guards are only reported, so there is no second run to make.
+  const bool guards_later = guards.cols() > 0 && options.guard_weight > 0 &&
+                            options.guard_activation == GuardActivation::kOnViolation;
+  auto make_energy = [&](bool with_guards) {
+    auto energy = std::make_unique<AsymmetryEnergy>(setup.mesh(), &setup.assembler(), S_free,
+                                                    op.row_weights, result->training.F,
+                                                    result->training.weights);
+    if (with_guards) energy->SetGuardLoads(guards, options.guard_weight);
+    return energy;
+  };
+  std::unique_ptr<AsymmetryEnergy> energy = make_energy(guards.cols() > 0 && !guards_later);
+  if (!energy->Initialize(error)) return false;
+  // kOnViolation: the guarded energy is set up now, so that a guard load it cannot use is
+  // reported before the unguarded run, not after.
+  std::unique_ptr<AsymmetryEnergy> guarded_energy;
+  if (guards_later) {
+    guarded_energy = make_energy(true);
+    if (!guarded_energy->Initialize(error)) return false;
+  }
+  result->factor_nnz = energy->factor_nnz();
   const Regularizer regularizer(setup.tet_volumes());
   const int num_tets = setup.mesh().num_tets();
   result->s = Eigen::VectorXd::Ones(num_tets);
 
   if (options.solver == StiffnessSolver::kTrustRegion) {
-    if (!RunTrustRegion(&energy, regularizer, options, result, error)) return false;
+    if (!RunTrustRegion(energy.get(), regularizer, options, result, error)) return false;
   } else {
-    BoundedLbfgsOptions lbfgs;
-    lbfgs.max_iterations = options.max_iterations;
-    lbfgs.max_seconds = options.max_seconds;
-    lbfgs.memory = options.lbfgs_memory;
-    lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
+    Eigen::VectorXd preconditioner;
     if (options.precondition) {
       Eigen::VectorXd diagonal;
-      if (!energy.GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal,
-                                      error))
+      if (!energy->GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal,
+                                       error))
         return false;
       // Never let the preconditioner go below the regularizer's curvature, so an element the
       // asymmetry does not see keeps a sensible scale.
-      lbfgs.preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
-                             Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
+      preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
+                       Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
     }
-    if (options.progress) {
-      // Every iteration up to 10, then every 10th.
-      lbfgs.callback = [opt_start](int iteration, double objective, double pg, int active) {
-        if (iteration > 10 && iteration % 10 != 0) return true;
-        std::fprintf(stderr,
-                     "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
-                     iteration, objective, pg, active, SecondsSince(opt_start));
-        return true;
-      };
-    }
-    const StaticObjective objective(&energy, &regularizer, options.weight_reg);
-    const Eigen::VectorXd lower = Eigen::VectorXd::Constant(num_tets, options.s_min);
-    const Eigen::VectorXd upper = Eigen::VectorXd::Constant(num_tets, options.s_max);
-    result->summary = MinimizeWithBounds(objective, lower, upper, lbfgs, &result->s);
-    if (!result->summary.success && !objective.last_error().empty()) {
-      result->summary.message += ": " + objective.last_error();
+    result->summary = RunLbfgsb(*energy, regularizer, options, preconditioner, opt_start, 0,
+                                options.max_seconds, &result->s);
+    if (guards_later) {
+      energy = std::move(guarded_energy);
+      if (!ContinueWithGuards(*energy, regularizer, options, preconditioner, opt_start, result,
+                              error))
+        return false;
     }
   }
   result->optimization_seconds = SecondsSince(opt_start);
   std::string ignored;
-  if (energy.Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
-    result->guard_ratios = energy.last_guard_ratios();
-    result->final_guard_penalty = energy.last_guard_penalty();
+  if (energy->Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
+    result->guard_ratios = energy->last_guard_ratios();
+    result->final_guard_penalty = energy->last_guard_penalty();
     result->final_asymmetry -= options.guard_weight * result->final_guard_penalty;
     result->final_regularizer = regularizer.Value(result->s);
   }

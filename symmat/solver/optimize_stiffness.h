@@ -28,6 +28,13 @@ namespace symmat {
 
 enum class StiffnessSolver { kLbfgsb, kTrustRegion };
 
+// When the guard loads' hinge enters the objective.
+enum class GuardActivation {
+  kAlways,       // from s = 1
+  kOnViolation,  // after an unguarded run, only if a guard load got more asymmetric there; a
+                 // second run from its result then minimizes the guarded objective
+};
+
 // Where the training energy samples the asymmetry (METHOD.md section 3).
 enum class TrainingSamples {
   kDomainBoundary,  // boundary nodes of Omega_1 (the paper)
@@ -44,21 +51,24 @@ struct StiffnessOptimizationOptions {
   double probe_share = 1.0;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
-  // enforced). L-BFGS-B only: the trust region's residual form has no guard penalty.
+  // enforced), entering the objective as guard_activation says. L-BFGS-B only: the trust
+  // region's residual form has no guard penalty.
   //
-  // End-pull guards (opt-in): the loads outward:P, radial pulls on the outer P percent of the
-  // distance from the plane or axis, for each P of end_pull_guards; kEndPullGuards is the set we
-  // measured. Without them the material trades these stretch loads for the bending ones, and the
-  // pull on the ends gets more asymmetric on 4 of our 21 scenes; with them none does, but the
-  // mass step gains less and some runs no longer converge early (BUILD_NOTES.md, "End-pull
-  // guards"). They hold one another (a pull between two guarded ones stays in check), so 25, the
-  // named load `outward`, is left out and stays a held-out check. A pull that loads no free dof
-  // (fixed ends) is skipped; the trust-region solver skips them all.
+  // End-pull guards (on by default): the loads outward:P, radial pulls on the outer P percent of
+  // the distance from the plane or axis, for each P of end_pull_guards; kEndPullGuards is the set
+  // we measured. Without them the material trades these stretch loads for the bending ones, and
+  // the pull on the ends gets more asymmetric on 4 of our 21 scenes; with them none does
+  // (BUILD_NOTES.md, "End-pull guards"). They hold one another (a pull between two guarded ones
+  // stays in check), so 25, the named load `outward`, is left out and stays a held-out check. A
+  // pull that loads no free dof (fixed ends) is skipped; the trust-region solver skips them all.
   static inline const std::vector<int> kEndPullGuards = {10, 15, 20, 30, 35, 45, 60};
-  std::vector<int> end_pull_guards;
+  std::vector<int> end_pull_guards = kEndPullGuards;
   // Further guard loads (named loads, symmetric_loads.h), e.g. loads a user knows matter.
   std::vector<std::string> guard_loads;
   double guard_weight = 0.3;
+  // kOnViolation leaves every run where no guard load gets worse as it was without guards, and
+  // its iterations with them; kAlways costs the mass step and early convergence (BUILD_NOTES.md).
+  GuardActivation guard_activation = GuardActivation::kOnViolation;
   double weight_reg = 0.1;
   double s_min = 0.01;
   double s_max = 1.0;
@@ -102,6 +112,13 @@ struct StiffnessOptimizationResult {
   // The end pulls of end_pull_guards left out because they load only fixed nodes.
   std::vector<std::string> skipped_end_pulls;
   double final_guard_penalty = 0;
+  // GuardActivation::kOnViolation: whether the guarded second run took place, the iterations of
+  // the unguarded run before it, and whether the second run started from s = 1 instead of the
+  // unguarded result (when the hinge made that worse than s = 1). summary counts both runs; its
+  // objective history holds the first run, then the second from its initial value.
+  bool guards_activated = false;
+  int guard_activation_iteration = 0;
+  bool guards_restarted = false;
 };
 
 // Returns false (with *error) only when nothing usable was produced (bad options, training

@@ -341,6 +341,8 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=outward --solver=trust_region" + kQuick,
                 {"guard loads need the L-BFGS-B solver"});
+  ExpectFailure(kOptimize, Cuboid() + " --guard_activation=sometimes" + kQuick,
+                {"--guard_activation", "sometimes"});
   for (const std::string bad : {"0", "101", "x", "10,,20", "2.5"}) {
     ExpectFailure(kOptimize, Cuboid() + " --end_pull_guards=" + bad + kQuick,
                   {"--end_pull_guards", "not a percentage in 1..100"});
@@ -527,23 +529,36 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
 
-TEST_F(CliTest, EndPullGuardsAreOptInAndDefaultNamesTheMeasuredSet) {
+TEST_F(CliTest, EndPullGuardsAreOnByDefaultAndNoneTurnsThemOff) {
   const std::string quick =
       " --num_forces=8 --num_probe_loads=4 --num_held_out=0 "
       "--max_iterations=3 --progress=false --report=" +
       Quote(Path("r.json"));
-  RunResult r = RunProgram(kOptimize, Cuboid() + quick);
+  RunResult r = RunProgram(kOptimize, Cuboid() + quick + " --end_pull_guards=none");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(nlohmann::json::parse(ReadFile(Path("r.json")))["guard_loads"].empty());
-  r = RunProgram(kOptimize, Cuboid() + quick + " --end_pull_guards=default --guard_loads=band:4");
+  r = RunProgram(kOptimize, Cuboid() + quick + " --guard_loads=band:4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json report = nlohmann::json::parse(ReadFile(Path("r.json")));
+  nlohmann::json report = nlohmann::json::parse(ReadFile(Path("r.json")));
   EXPECT_EQ(report["guard_loads"],
             nlohmann::json({"outward:10", "outward:15", "outward:20", "outward:30", "outward:35",
                             "outward:45", "outward:60", "band:4"}));
   EXPECT_TRUE(report["loads"]["outward"]["held_out"].get<bool>());  // 25% is not among them
+  EXPECT_EQ(report["guard_activation"], "on_violation");
+  // Three unguarded iterations make outward:10 more asymmetric here: three more with the guards.
+  EXPECT_TRUE(report["guards_activated"].get<bool>());
+  EXPECT_EQ(report["guard_activation_iteration"].get<int>(), 3);
+  EXPECT_EQ(report["iterations"].get<int>(), 6);
+  EXPECT_NE(r.output.find("guards: switched on after 3 unguarded iterations"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("guard load outward:60: asymmetry A(s) / A(1)"), std::string::npos)
       << r.output;
+  r = RunProgram(kOptimize, Cuboid() + quick + " --guard_activation=always");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  report = nlohmann::json::parse(ReadFile(Path("r.json")));
+  EXPECT_EQ(report["guard_activation"], "always");
+  EXPECT_FALSE(report["guards_activated"].get<bool>());
+  EXPECT_EQ(report["iterations"].get<int>(), 3);
 }
 
 // --- Determinism of the whole program. ----------------------------------------------------------

@@ -105,6 +105,8 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   ASSERT_TRUE(c.setup);
   // tip:3 gets more asymmetric in 30 unguarded iterations (its ratio is reported with weight 0).
   StiffnessOptimizationOptions options = FastOptions(30);
+  options.end_pull_guards.clear();
+  options.guard_activation = GuardActivation::kAlways;
   options.guard_loads = {"tip:3", "band:4"};
   options.guard_weight = 0;
   StiffnessOptimizationResult free_run, guarded;
@@ -126,12 +128,73 @@ TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
   EXPECT_NE(error.find("guard loads need the L-BFGS-B solver"), std::string::npos) << error;
 }
 
+// GuardActivation::kOnViolation runs unguarded first, then guarded from that result only if a
+// guard load got more asymmetric.
+TEST(OptimizeStiffness, GuardsSwitchedOnOnViolationHoldTheLoadThatGotWorse) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  StiffnessOptimizationOptions options = FastOptions(30);
+  EXPECT_EQ(options.guard_activation, GuardActivation::kOnViolation);  // the default
+  options.end_pull_guards.clear();
+  StiffnessOptimizationResult unguarded, on_violation;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &unguarded, &error)) << error;
+  EXPECT_FALSE(unguarded.guards_activated);
+  // tip:3 gets more asymmetric in the 30 unguarded iterations (test above): the guards go on.
+  options.guard_loads = {"tip:3", "band:4"};
+  options.guard_weight = 10;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &on_violation, &error)) << error;
+  EXPECT_TRUE(on_violation.summary.success) << on_violation.summary.message;
+  EXPECT_TRUE(on_violation.guards_activated);
+  EXPECT_EQ(on_violation.guard_activation_iteration, unguarded.summary.iterations);
+  EXPECT_GT(on_violation.summary.iterations, unguarded.summary.iterations);
+  EXPECT_LE(on_violation.summary.iterations, 2 * options.max_iterations);
+  // The history holds both runs, each from its initial value; the second run starts where the
+  // first ended, with the hinge added to the objective.
+  const std::vector<double>& history = on_violation.summary.objective_history;
+  ASSERT_EQ(history.size(), static_cast<size_t>(on_violation.summary.iterations + 2));
+  const int junction = on_violation.guard_activation_iteration;
+  EXPECT_EQ(history[junction], unguarded.summary.final_objective);
+  EXPECT_GT(history[junction + 1], history[junction]);
+  EXPECT_EQ(history.back(), on_violation.summary.final_objective);
+  ASSERT_EQ(on_violation.guard_ratios.size(), 2);
+  EXPECT_LT(on_violation.guard_ratios[0], 1.02);
+  EXPECT_NEAR(on_violation.final_asymmetry + options.weight_reg * on_violation.final_regularizer +
+                  options.guard_weight * on_violation.final_guard_penalty,
+              on_violation.summary.final_objective, 1e-9);
+  ExpectWithinBounds(on_violation.s, options);
+  EXPECT_FALSE(on_violation.guards_restarted);
+
+  // With a heavy hinge the unguarded result is worse than s = 1 under the guarded objective: the
+  // second run starts from s = 1, and the result is no worse than that start.
+  options.guard_weight = 1e3;
+  StiffnessOptimizationResult heavy;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &heavy, &error)) << error;
+  EXPECT_TRUE(heavy.guards_activated);
+  EXPECT_TRUE(heavy.guards_restarted);
+  EXPECT_NEAR(heavy.summary.objective_history[heavy.guard_activation_iteration + 1], 1.0, 1e-12);
+  EXPECT_LT(heavy.summary.final_objective, 1.0);
+  EXPECT_LT(heavy.guard_ratios[0], 1.01);
+  options.guard_weight = 10;
+
+  // A guard that the unguarded run does not make worse leaves that run as it is, bit for bit,
+  // and its ratio is still reported.
+  options.guard_loads = {"band:4"};
+  StiffnessOptimizationResult not_needed;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &not_needed, &error)) << error;
+  EXPECT_FALSE(not_needed.guards_activated);
+  EXPECT_EQ(not_needed.s, unguarded.s);
+  EXPECT_EQ(not_needed.summary.iterations, unguarded.summary.iterations);
+  ASSERT_EQ(not_needed.guard_ratios.size(), 1);
+  EXPECT_LT(not_needed.guard_ratios[0], 1.0);
+  EXPECT_EQ(not_needed.final_guard_penalty, 0.0);
+}
+
 TEST(OptimizeStiffness, GuardsThePullsOnTheEndsAskedForAndSkipsThoseOnFixedEnds) {
   const Cuboid c;
   ASSERT_TRUE(c.setup);
   StiffnessOptimizationOptions options = FastOptions(5);
-  EXPECT_TRUE(options.end_pull_guards.empty());  // opt-in
-  options.end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
+  EXPECT_EQ(options.end_pull_guards, StiffnessOptimizationOptions::kEndPullGuards);  // the default
   StiffnessOptimizationResult result;
   std::string error;
   ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
@@ -165,7 +228,8 @@ TEST(OptimizeStiffness, GuardsThePullsOnTheEndsAskedForAndSkipsThoseOnFixedEnds)
 
 // bird_2k: after 100 iterations the pull on the wing tips (`outward`, the 25% member of the
 // guarded family, itself not guarded) is 2.5x more asymmetric without the end-pull guards and no
-// more asymmetric with them (BUILD_NOTES.md, "End-pull guards").
+// more asymmetric with them, whether they act from the start or after the unguarded run
+// (BUILD_NOTES.md, "End-pull guards").
 TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingWorse) {
   SceneConfig config;
   std::string error;
@@ -191,13 +255,17 @@ TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingW
   StiffnessOptimizationOptions options;
   options.max_iterations = 100;
   options.progress = false;
-  options.end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
-  StiffnessOptimizationResult guarded, unguarded;
-  ASSERT_TRUE(OptimizeStiffness(*setup, options, &guarded, &error)) << error;
+  StiffnessOptimizationResult on_violation, always, unguarded;
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &on_violation, &error)) << error;
+  options.guard_activation = GuardActivation::kAlways;
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &always, &error)) << error;
   options.end_pull_guards.clear();
   ASSERT_TRUE(OptimizeStiffness(*setup, options, &unguarded, &error)) << error;
   EXPECT_GT(outward_l2_rel(unguarded.s), 2 * before);
-  EXPECT_LT(outward_l2_rel(guarded.s), before);
+  EXPECT_TRUE(on_violation.guards_activated);
+  EXPECT_EQ(on_violation.guard_activation_iteration, 100);
+  EXPECT_LT(outward_l2_rel(on_violation.s), before);
+  EXPECT_LT(outward_l2_rel(always.s), before);
 }
 
 TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {
