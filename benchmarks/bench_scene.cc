@@ -40,6 +40,7 @@ void ComputeTrainingSet(const BenchScene& scene, Eigen::MatrixXd* F, Eigen::Vect
   options.max_iterations = 1;
   options.precondition = false;
   options.progress = false;
+  options.end_pull_guards.clear();  // the training set is all this needs
   StiffnessOptimizationResult result;
   std::string error;
   CHECK(OptimizeStiffness(*scene.setup, options, &result, &error)) << error;

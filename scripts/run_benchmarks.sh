@@ -151,7 +151,7 @@ step table1 && while read -r family scene; do
   name=$(basename "$scene" .json)
   [[ -n ${BENCH_ONLY:-} ]] && ! [[ $name =~ $BENCH_ONLY ]] && continue
   # The size decides the iteration cap: read it from a cheap solve-only run first.
-  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>"$WORK/reports/$name.solve.log"
+  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=9 >"$WORK/reports/$name.solve.txt" 2>"$WORK/reports/$name.solve.log"
   tets=$(awk -F= '$1 == "tets" {print $2}' "$WORK/reports/$name.solve.txt")
   iters=$ITER_SMALL; [[ $tets -gt $BIG ]] && iters=$ITER_BIG; [[ $tets -gt $HUGE ]] && iters=$ITER_HUGE
   log "symmat_optimize $name ($tets tets, --max_iterations=$iters)"
@@ -176,7 +176,7 @@ step mirror && for scene in "${MIRRORS[@]}"; do
   log "symmat_eval $name"
   "$EVAL" --scene="$scene" --load="$(scene_loads "$scene")$RANDOM_LOADS" \
     --report="$WORK/reports/$name.eval.json" >"$WORK/reports/$name.eval.log" 2>&1
-  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=3 >"$WORK/reports/$name.solve.txt" 2>/dev/null
+  "$BM_RATIO" --scene="$scene" --solve_only --repetitions=9 >"$WORK/reports/$name.solve.txt" 2>/dev/null
   echo "$name" >>"$WORK/reports/mirror_runs.txt"
 done
 

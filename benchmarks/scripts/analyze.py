@@ -159,7 +159,7 @@ def speed_error_section(fam, se, answers):
     """The summary's speed-error table of one family and its answers (appended to answers)."""
     md = ["\n## Speed against error (%s; asymmetry l2_rel on the boundary samples of Omega_1)\n" % fam]
     md.append("Static solve = one numeric factorization + one 1-RHS solve (bm_iteration_ratio --solve_only, "
-              "median of 3); static loads: the scene's named loads (geometric mean) and random:1001..1020 "
+              "median of 9); static loads: the scene's named loads (geometric mean) and random:1001..1020 "
               "(median). 1 s dynamics = wall time of `symmat_simulate --model=linear --duration=1 "
               "--scenario=impulse` (implicit Euler, h = 0.01, one factorization, 100 steps; mesh reading and "
               "setup included), and its run l2_rel = sqrt(sum_t A(u_t) / sum_t |u_t|^2) over the run. "
@@ -314,10 +314,12 @@ def main():
     write_csv(os.path.join(out, "table1.csv"), table, fields)
 
     md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads compressed to the "
-              "directions that carry F(1), L-BFGS-B, Gauss-Newton preconditioner)\n")
+              "directions that carry F(1), L-BFGS-B, Gauss-Newton preconditioner, end-pull guards "
+              "switched on where a pull got worse)\n")
     md.append("Only meshes up to 4k tets ran to convergence (cap 500, or 50 in quick mode); bigger ones "
               "ran with the small iteration cap in the `(cap)` column (20; fewer for the largest meshes): "
-              "their optimization time is for those iterations, not to convergence; compare `s/iter` (optimization time / "
+              "their optimization time is for those iterations, not to convergence (a run that switched "
+              "the guards on counts the iterations of both its runs, up to twice the cap); compare `s/iter` (optimization time / "
               "iterations, so it includes the one-time Initialize() and preconditioner). `kernel` is "
               "TrainingForces::num_dofs (with the default density force model, every free dof). "
               "`total` = training + optimization as reported; `wall` and `RSS` are the whole process "

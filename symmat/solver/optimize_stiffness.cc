@@ -262,7 +262,10 @@ bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer
   double value;
   if (!guarded.Evaluate(result->s, &value, nullptr, error)) return false;
   const double worst_ratio = guarded.last_guard_ratios().maxCoeff();
-  const bool time_left = options.max_seconds <= 0 || SecondsSince(opt_start) < options.max_seconds;
+  // What is left of the budget (0 in BoundedLbfgsOptions means no limit).
+  const double seconds_left =
+      options.max_seconds > 0 ? options.max_seconds - SecondsSince(opt_start) : 0;
+  const bool time_left = options.max_seconds <= 0 || seconds_left > 0;
   if (!result->summary.success || !time_left || !(worst_ratio > 1.0)) return true;
   result->guards_activated = true;
   result->guard_activation_iteration = result->summary.iterations;
@@ -273,8 +276,6 @@ bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer
     std::fprintf(stderr, "  guards on (the most asymmetric guard load is at %.3f x A(1)), from %s\n",
                  worst_ratio, result->guards_restarted ? "s = 1" : "the unguarded result");
   }
-  const double seconds_left =
-      options.max_seconds > 0 ? options.max_seconds - SecondsSince(opt_start) : 0;
   AppendRun(RunLbfgsb(guarded, regularizer, options, preconditioner, opt_start,
                       result->summary.iterations, seconds_left, &result->s),
             &result->summary);

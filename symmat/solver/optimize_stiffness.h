@@ -8,7 +8,9 @@
 //      - kLbfgsb: L-BFGS-B on the scalar form with the Gauss-Newton diagonal preconditioner
 //        (any size), or
 //      - kTrustRegion: Ceres' Levenberg-Marquardt on the residual form with per-element bounds
-//        (small scenes: the Jacobian is dense).
+//        (small scenes: the Jacobian is dense);
+//   3. (L-BFGS-B) if that left a guard load (by default the pulls on the ends) more asymmetric
+//      than at s = 1, minimize again with the guards' hinge w_g P(s) added.
 //
 // Bounds are enforced by the solvers; the result is never clamped afterwards.
 #ifndef SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_

@@ -177,6 +177,15 @@ TEST(OptimizeStiffness, GuardsSwitchedOnOnViolationHoldTheLoadThatGotWorse) {
   EXPECT_LT(heavy.guard_ratios[0], 1.01);
   options.guard_weight = 10;
 
+  // A time budget that the unguarded run uses up leaves no second run.
+  options.max_seconds = 1e-6;
+  StiffnessOptimizationResult out_of_time;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &out_of_time, &error)) << error;
+  EXPECT_EQ(out_of_time.summary.iterations, 1);
+  EXPECT_FALSE(out_of_time.guards_activated);
+  EXPECT_EQ(out_of_time.guard_ratios.size(), 2);
+  options.max_seconds = 0;
+
   // A guard that the unguarded run does not make worse leaves that run as it is, bit for bit,
   // and its ratio is still reported.
   options.guard_loads = {"band:4"};
