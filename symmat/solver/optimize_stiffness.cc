@@ -6,7 +6,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <ceres/ceres.h>
@@ -369,13 +368,6 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   };
   std::unique_ptr<AsymmetryEnergy> energy = make_energy(guards.cols() > 0 && !guards_later);
   if (!energy->Initialize(error)) return false;
-  // kOnViolation: the guarded energy is set up now, so that a guard load it cannot use is
-  // reported before the unguarded run, not after.
-  std::unique_ptr<AsymmetryEnergy> guarded_energy;
-  if (guards_later) {
-    guarded_energy = make_energy(true);
-    if (!guarded_energy->Initialize(error)) return false;
-  }
   result->factor_nnz = energy->factor_nnz();
   const Regularizer regularizer(setup.tet_volumes());
   const int num_tets = setup.mesh().num_tets();
@@ -398,7 +390,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     result->summary = RunLbfgsb(*energy, regularizer, options, preconditioner, opt_start, 0,
                                 options.max_seconds, &result->s);
     if (guards_later) {
-      energy = std::move(guarded_energy);
+      // One factorization in memory at a time: the unguarded energy goes first.
+      energy.reset();
+      energy = make_energy(true);
+      if (!energy->Initialize(error)) return false;
       if (!ContinueWithGuards(*energy, regularizer, options, preconditioner, opt_start, result,
                               error))
         return false;
