@@ -44,6 +44,7 @@ COMMITTED=(
   "bracket_oblique_2k bracket_oblique  0.12"
   "star2_graded_3k    star2_graded     0.09"
   "star8_graded_7k    star8_graded     0.09"
+  "wheel3_graded_3k   wheel3_graded    0.09"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
