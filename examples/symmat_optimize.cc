@@ -144,8 +144,8 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   } else if (FLAGS_guard_activation == "on_violation") {
     options->guard_activation = GuardActivation::kOnViolation;
   } else {
-    return *error = "--guard_activation: unknown value '" + FLAGS_guard_activation +
-                    "' (expected always or on_violation)",
+    return *error = "--guard_activation: expected always or on_violation, got '" +
+                    FLAGS_guard_activation + "'",
            false;
   }
   options->guard_loads.clear();
