@@ -45,6 +45,7 @@ COMMITTED=(
   "star2_graded_3k    star2_graded     0.09"
   "star8_graded_7k    star8_graded     0.09"
   "wheel3_graded_3k   wheel3_graded    0.09"
+  "prop4_pitched_4k   prop4_pitched    0.06"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
