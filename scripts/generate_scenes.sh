@@ -46,6 +46,7 @@ COMMITTED=(
   "star8_graded_7k    star8_graded     0.09"
   "wheel3_graded_3k   wheel3_graded    0.09"
   "prop4_pitched_4k   prop4_pitched    0.06"
+  "star12_graded_6k   star12_graded    0.11"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
