@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Prints the load-family table of the README from scripts/load_families.sh reports: per scene
-and family (band:, bump:, tip:, surface:), the median and worst l2_rel reduction and how many loads got
+and family (band:, bump:, tip:, surface:, field:), the median and worst l2_rel reduction and how many loads got
 worse.
 
 usage: families_table.py REPORT_DIR SCENE...
@@ -9,7 +9,7 @@ import sys
 
 from reports import markdown_header, markdown_row, read_report, spread
 
-FAMILIES = ["band", "bump", "tip", "surface"]
+FAMILIES = ["band", "bump", "tip", "surface", "field"]
 
 
 def main():

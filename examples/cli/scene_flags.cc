@@ -38,7 +38,8 @@ DEFINE_double(density, 1.0, "Mass density (lumped mass).");
 DEFINE_string(
     load, "scene",
     "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, "
-    "surface:SEED (a traction on the boundary), bump:SEED, tip:SEED, band:K "
+    "surface:SEED (a traction on the boundary), field:SEED (a random smooth field), bump:SEED, "
+    "tip:SEED, band:K "
     "(symmat/symmetry/symmetric_loads.h), band:all (the bands symmetric under the group); 'all' "
     "for every named load symmetric under the group; 'scene' for the scene's loads.");
 DEFINE_string(material, "",

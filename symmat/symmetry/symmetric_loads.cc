@@ -138,6 +138,32 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
   });
 }
 
+// A sample of a smooth Gaussian random field, by random Fourier features: phi(q) =
+// sqrt(2 / J) sum_j a_j cos(k_j . q + theta_j), J = 32, a_j ~ N(0, I), k_j ~ N(0, I / l^2),
+// theta_j ~ U[0, 2 pi), approximating a field of squared-exponential covariance with correlation
+// length l = 0.5 half bounding-box diagonals (Rahimi and Recht 2007); symmetrized.
+LoadDensity RandomFieldLoad(const TetMesh& mesh, const SymmetryGroup& group, unsigned seed) {
+  constexpr int kFeatures = 32;
+  constexpr double kCorrelationLength = 0.5;
+  const NormalizedFrame frame = FrameOf(mesh, group);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * M_PI);
+  Eigen::Matrix<double, 3, kFeatures> amplitudes, wave_vectors;
+  Eigen::Matrix<double, kFeatures, 1> phases;
+  for (int j = 0; j < kFeatures; ++j) {
+    for (int i = 0; i < 3; ++i) amplitudes(i, j) = normal(rng);
+    for (int i = 0; i < 3; ++i) wave_vectors(i, j) = normal(rng) / kCorrelationLength;
+    phases[j] = phase(rng);
+  }
+  amplitudes *= std::sqrt(2.0 / kFeatures);
+  return Symmetrize(group, [amplitudes, wave_vectors, phases, frame](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d q = (x - frame.centre) / frame.scale;
+    const Eigen::Matrix<double, kFeatures, 1> arguments = wave_vectors.transpose() * q + phases;
+    return Eigen::Vector3d(amplitudes * arguments.array().cos().matrix());
+  });
+}
+
 // The unit direction along the fixed set that the bumps and bands call axial: -z projected on
 // the fixed set, or -y where -z is normal to it.
 Eigen::Vector3d AxialDirection(const FixedSet& fs) {
@@ -297,6 +323,13 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     }
     load->density = RandomPolynomialLoad(mesh, group, seed);
     load->measure = LoadMeasure::kBoundaryArea;
+  } else if (name.rfind("field:", 0) == 0) {
+    unsigned seed = 0;
+    if (!ParseSeed(name.substr(6), &seed)) {
+      *error = "load '" + name + "': expected field:SEED with SEED a non-negative integer";
+      return false;
+    }
+    load->density = RandomFieldLoad(mesh, group, seed);
   } else if (name.rfind("bump:", 0) == 0) {
     unsigned seed = 0;
     if (!ParseSeed(name.substr(5), &seed)) {
@@ -321,7 +354,7 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   } else {
     *error = "unknown load '" + name +
              "'; expected gravity, down_ends, outward, spin (each of the last three optionally "
-             "with :P), random:SEED, surface:SEED, bump:SEED, tip:SEED, band:K or all";
+             "with :P), random:SEED, surface:SEED, field:SEED, bump:SEED, tip:SEED, band:K or all";
     return false;
   }
   const double defect = LoadSymmetryDefect(mesh, group, load->density);

@@ -13,6 +13,8 @@
 //              1..100; the plain names are P = 25)
 //   random:S   (1/|G|) sum_g T_g phi(g^{-1} x) for a random quadratic polynomial phi, seed S
 //   surface:S  the same density as random:S, as a traction (per unit area) on the boundary
+//   field:S    a random smooth field: a Gaussian random field of correlation length 0.5 half
+//              bounding-box diagonals (32 random Fourier features), seed S, symmetrized
 //   bump:S     a Gaussian bump (width 0.2 of the half bounding-box diagonal) at a random node,
 //              radial, axial or tangential by S modulo 3, symmetrized
 //   tip:S      the same with width 0.1, centred in the outer quarter of the distance from the

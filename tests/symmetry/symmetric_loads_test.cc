@@ -1,5 +1,6 @@
 #include "symmat/symmetry/symmetric_loads.h"
 
+#include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ TEST(MakeSymmetricLoad, RejectsAnUnknownName) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
   EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "unknown load 'wind'"));
-  EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "random:SEED, surface:SEED, bump:SEED"));
+  EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "random:SEED, surface:SEED, field:SEED, bump:SEED"));
   EXPECT_TRUE(HasText(LoadError("", mesh, mirror), "unknown load"));
   EXPECT_TRUE(HasText(LoadError("Gravity", mesh, mirror), "unknown load"));
 }
@@ -107,7 +108,7 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
     std::vector<std::string> names = SymmetricLoadNames(c.mesh, *c.group);
     EXPECT_GE(names.size(), 2u) << c.group->Name();
     for (const char* random :
-         {"random:0", "random:1", "random:42", "random:999999999", "bump:4", "tip:5"}) {
+         {"random:0", "random:1", "random:42", "random:999999999", "field:3", "bump:4", "tip:5"}) {
       names.push_back(random);
     }
     const std::vector<std::string> bands = BandLoadNames(c.mesh, *c.group);
@@ -154,6 +155,45 @@ TEST(MakeSymmetricLoad, GivesTheSameRandomLoadForTheSameSeedAndADifferentOneForA
   EXPECT_EQ(a, b);
   EXPECT_GT((a - c).norm(), 0.1 * a.norm());
   EXPECT_GT((forces("random:0") - a).norm(), 0.1 * a.norm());
+}
+
+TEST(MakeSymmetricLoad, GivesARandomFieldThatVariesOnItsCorrelationLength) {
+  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  SymmetricLoad a, b, c;
+  std::string error;
+  ASSERT_TRUE(MakeSymmetricLoad("field:7", mesh, mirror, &a, &error)) << error;
+  ASSERT_TRUE(MakeSymmetricLoad("field:7", mesh, mirror, &b, &error)) << error;
+  ASSERT_TRUE(MakeSymmetricLoad("field:8", mesh, mirror, &c, &error)) << error;
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  const Eigen::VectorXd fa = DiscretizeLoad(mesh, a.density, volumes);
+  EXPECT_EQ(fa, DiscretizeLoad(mesh, b.density, volumes));
+  EXPECT_GT((fa - DiscretizeLoad(mesh, c.density, volumes)).norm(), 0.1 * fa.norm());
+  // Over the seeds, the density at a point has unit variance per component (a_j ~ N(0, I),
+  // sqrt(2 / J) cos: mean square 1; the mirror average at x = 0 keeps its y and z components),
+  // and the mean squared difference between two points at distance d is that of the
+  // squared-exponential covariance, 2 (1 - exp(-d^2 / (2 l^2))), l = 0.5 half diagonals:
+  // 0.0100 at d = 0.05, 0.787 at d = 0.5.
+  const Eigen::Vector3d x(0.0, 0.1, 0.05);
+  const double half_diagonal =
+      0.5 * (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+  const Eigen::Vector3d near = x + Eigen::Vector3d(0, 0.05, 0) * half_diagonal;
+  const Eigen::Vector3d far = x + Eigen::Vector3d(0, 0, 0.5) * half_diagonal;
+  double mean_square = 0, near_difference = 0, far_difference = 0;
+  const int kSeeds = 400;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    SymmetricLoad load;
+    ASSERT_TRUE(MakeSymmetricLoad("field:" + std::to_string(seed), mesh, mirror, &load, &error));
+    const double at_x = load.density(x).y();
+    mean_square += at_x * at_x / kSeeds;
+    near_difference += std::pow(load.density(near).y() - at_x, 2) / kSeeds;
+    far_difference += std::pow(load.density(far).y() - at_x, 2) / kSeeds;
+  }
+  EXPECT_NEAR(mean_square, 1.0, 0.25);
+  EXPECT_NEAR(near_difference, 0.0100, 0.005);
+  EXPECT_NEAR(far_difference, 0.787, 0.2);
+  EXPECT_FALSE(MakeSymmetricLoad("field:x", mesh, mirror, &a, &error));
+  EXPECT_TRUE(HasText(error, "expected field:SEED")) << error;
 }
 
 TEST(DiscretizeLoad, MultipliesTheDensityByTheNodalVolume) {
