@@ -40,7 +40,10 @@ nlohmann::json SceneToJson(const LoadedScene& scene) {
           {"rows_S_boundary", setup.boundary_operator().S.rows()},
           {"rows_S_volume", setup.volume_operator().S.rows()},
           {"images_outside_mesh", setup.volume_operator().num_outside_images},
-          {"boundary_symmetry_defect", setup.boundary_symmetry_defect()}};
+          {"boundary_symmetry_defect", setup.boundary_symmetry_defect()},
+          {"mesh_size_contrast_median", setup.mesh_size_contrast().median},
+          {"mesh_size_contrast_p95", setup.mesh_size_contrast().percentile95},
+          {"mesh_size_contrast_max", setup.mesh_size_contrast().max}};
 }
 
 bool WriteJson(const std::string& path, const nlohmann::json& json, std::string* error) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -167,6 +168,18 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
     msg << "the mesh boundary is not quite symmetric under " << group.Name()
         << ": images of boundary nodes lie up to " << 100 * setup->boundary_symmetry_defect_
         << "% of the bounding-box diagonal outside the mesh";
+    warnings->push_back(msg.str());
+  }
+
+  setup->mesh_size_contrast_ = MeasureMeshSizeContrast(mesh, *setup->locator_, group);
+  if (setup->mesh_size_contrast_.percentile95 > kLargeMeshSizeContrast && warnings != nullptr) {
+    std::ostringstream msg;
+    msg << std::fixed << std::setprecision(1)
+        << "element sizes differ by up to " << setup->mesh_size_contrast_.percentile95
+        << "x between places the symmetry maps onto each other (95th percentile; largest "
+        << setup->mesh_size_contrast_.max << "x, at node " << setup->mesh_size_contrast_.max_node
+        << "): where one side is about one element thick the material cannot make the answer "
+           "symmetric; refine it first";
     warnings->push_back(msg.str());
   }
 

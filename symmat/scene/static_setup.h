@@ -33,6 +33,7 @@
 #include "symmat/mesh/tet_mesh.h"
 #include "symmat/scene/point_constraints.h"
 #include "symmat/symmetry/asymmetry_operator.h"
+#include "symmat/symmetry/mesh_size_contrast.h"
 #include "symmat/symmetry/point_locator.h"
 #include "symmat/symmetry/symmetry_group.h"
 
@@ -62,6 +63,8 @@ class StaticSetup {
       std::vector<std::string>* warnings, std::string* error,
       ConstraintModel constraints = ConstraintModel::kDirichlet);
   static constexpr double kPenaltyFactor = 1e4;
+  // Above this 95th-percentile mesh-size contrast Create warns (BUILD_NOTES.md, "The hard case").
+  static constexpr double kLargeMeshSizeContrast = 4;
 
   // Static displacements for the loads (3 #V by L nodal forces) with stiffness scales s (#T):
   // K(s) u = f on the free dofs, u = 0 on the fixed nodes. Returns 3 #V by L.
@@ -93,6 +96,8 @@ class StaticSetup {
   // The largest distance of an image of a boundary node outside the mesh, relative to the
   // bounding-box diagonal (0 for a mesh whose boundary is invariant).
   double boundary_symmetry_defect() const { return boundary_symmetry_defect_; }
+  // How differently the mesh resolves symmetric places (mesh_size_contrast.h).
+  const MeshSizeContrast& mesh_size_contrast() const { return mesh_size_contrast_; }
 
  private:
   StaticSetup(const TetMesh& mesh, const SymmetryGroup& group) : mesh_(mesh), group_(group) {}
@@ -109,6 +114,7 @@ class StaticSetup {
   AsymmetryOperator boundary_operator_, all_boundary_operator_, volume_operator_, node_operator_;
   Eigen::VectorXd nodal_volumes_, boundary_areas_, tet_volumes_;
   double boundary_symmetry_defect_ = 0;
+  MeshSizeContrast mesh_size_contrast_;
 };
 
 }  // namespace symmat

@@ -4,6 +4,7 @@
 
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/symmetry/builtin_groups.h"
+#include "tests/support/test_meshes.h"
 #include "tests/symmetry/symmetric_meshes.h"
 
 namespace symmat {
@@ -75,6 +76,26 @@ TEST_F(StaticSetupTest, LeavesNodesThatBelongToNoTetOutOfTheSolve) {
       << error;
   EXPECT_TRUE(u.allFinite());
   EXPECT_EQ(u.bottomRows(3).norm(), 0.0);
+}
+
+TEST_F(StaticSetupTest, WarnsWhenTheMeshResolvesSymmetricPlacesVeryDifferently) {
+  std::string error;
+  std::vector<std::string> warnings;
+  // Elements five times smaller for x > 0 than for x < 0.
+  const TetMesh mesh = testing::TwoStructuredHalves(2, 10);
+  const auto setup = StaticSetup::Create(mesh, mirror_, Regions("slab:0,0,0:1,0,0:0.3"),
+                                         MaterialParameters(), &warnings, &error);
+  ASSERT_TRUE(setup) << error;
+  EXPECT_NEAR(setup->mesh_size_contrast().percentile95, 5.0, 1e-9);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(HasText(warnings[0], "element sizes differ by up to 5.0x"));
+  // A contrast of 3 is below StaticSetup::kLargeMeshSizeContrast: no warning.
+  warnings.clear();
+  const TetMesh milder = testing::TwoStructuredHalves(2, 6);
+  ASSERT_TRUE(StaticSetup::Create(milder, mirror_, Regions("slab:0,0,0:1,0,0:0.3"),
+                                  MaterialParameters(), &warnings, &error))
+      << error;
+  EXPECT_TRUE(warnings.empty());
 }
 
 TEST_F(StaticSetupTest, RejectsAFixRegionThatCatchesNoNode) {

@@ -59,6 +59,17 @@ TetMesh MakeBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int nx
   return mesh;
 }
 
+TetMesh TwoStructuredHalves(int n_left, int n_right) {
+  const TetMesh left = MakeBoxMesh({-1, -0.5, -0.5}, {0, 0.5, 0.5}, n_left, n_left, n_left);
+  const TetMesh right = MakeBoxMesh({0, -0.5, -0.5}, {1, 0.5, 0.5}, n_right, n_right, n_right);
+  TetMesh mesh;
+  mesh.V.resize(left.num_nodes() + right.num_nodes(), 3);
+  mesh.V << left.V, right.V;
+  mesh.T.resize(left.num_tets() + right.num_tets(), 4);
+  mesh.T << left.T, (right.T.array() + left.num_nodes()).matrix();
+  return mesh;
+}
+
 TetMesh ReplicateMesh(const TetMesh& piece, const std::vector<AffineMap>& maps,
                       double merge_tolerance) {
   TetMesh mesh;

@@ -16,6 +16,11 @@ namespace testing {
 // along the main diagonal, so the mesh is not mirror-symmetric).
 TetMesh MakeBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int nx, int ny, int nz);
 
+// The box [-1,1] x [-0.5,0.5]^2 as two structured halves that share no nodes: n_left cubes per
+// unit length for x < 0, n_right for x > 0. Every tet of a half has the same volume, so the
+// element sizes of the two sides are in the ratio n_right / n_left.
+TetMesh TwoStructuredHalves(int n_left, int n_right);
+
 // An affine map x -> A x + b.
 struct AffineMap {
   Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
