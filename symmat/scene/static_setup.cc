@@ -178,8 +178,8 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
         << "element sizes differ by up to " << setup->mesh_size_contrast_.percentile95
         << "x between places the symmetry maps onto each other (95th percentile; largest "
         << setup->mesh_size_contrast_.max << "x, at node " << setup->mesh_size_contrast_.max_node
-        << "): where one side is about one element thick the material cannot make the answer "
-           "symmetric; refine it first";
+        << "): the stiffness scales gain less the larger this is, and cannot make the answer "
+           "symmetric where one side is about one element thick; refine the coarser side";
     warnings->push_back(msg.str());
   }
 
