@@ -95,6 +95,14 @@ DEFINE_string(mass_samples, "boundary",
               "Where the mass step samples the acceleration asymmetry. Options are: boundary (the "
               "boundary nodes of "
               "the fundamental domain, as the reports), volume (all its nodes).");
+DEFINE_int32(validation_loads, 10,
+             "Safeguard of the static step: validation loads random:501... and field:501..., this "
+             "many of each; s steps back towards 1 until none of them gets worse (0: none).");
+DEFINE_int32(safeguard_steps, 10,
+             "Safeguard of the static step: the steps t = k / this that it tries.");
+DEFINE_double(validation_min_ratio, 1.0,
+              "Safeguard of the static step: the least accepted ratio l2_rel(s = 1) / l2_rel(s) "
+              "of a validation load.");
 DEFINE_int32(mass_safeguard_steps, 10,
              "Safeguard of the mass step: the steps t = k / this that it tries.");
 DEFINE_int32(mass_random_loads, 40,
@@ -212,6 +220,11 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
+  if (FLAGS_validation_loads < 0) return *error = "--validation_loads must be non-negative", false;
+  if (FLAGS_safeguard_steps < 1) return *error = "--safeguard_steps must be at least 1", false;
+  options->safeguard.num_validation_loads = FLAGS_validation_loads;
+  options->safeguard.steps = FLAGS_safeguard_steps;
+  options->safeguard.min_ratio = FLAGS_validation_min_ratio;
   // Mass-step flags, checked before the static step runs.
   if (FLAGS_mass_samples != "boundary" && FLAGS_mass_samples != "volume") {
     return *error = "--mass_samples: expected boundary or volume, got '" + FLAGS_mass_samples + "'",
@@ -291,6 +304,13 @@ int main(int argc, char** argv) {
     std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),
                 result.guard_ratios[j]);
   }
+  if (!result.safeguard.validation_loads.empty()) {
+    std::printf("safeguard: s = 1 + t (s_opt - 1) with t = %.2f on %zu validation loads (worst "
+                "ratio %.3f)%s\n",
+                result.safeguard.step, result.safeguard.validation_loads.size(),
+                result.safeguard.worst_ratio,
+                result.safeguard.step < 1 ? ": a validation load had got more asymmetric" : "");
+  }
   if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
 
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}};
@@ -308,6 +328,9 @@ int main(int argc, char** argv) {
   report["guards_activated"] = result.guards_activated;
   report["guard_activation_iteration"] = result.guard_activation_iteration;
   report["guards_restarted"] = result.guards_restarted;
+  report["safeguard"] = {{"step", result.safeguard.step},
+                         {"validation_loads", result.safeguard.validation_loads},
+                         {"validation_worst_ratio", result.safeguard.worst_ratio}};
   report["training"] = {
       {"num_forces", result.compression.num_before},
       {"compressed_forces", result.compression.num_after},

@@ -2,4 +2,5 @@
 target_sources(symmat PRIVATE
   bounded_lbfgs.cc
   compress_training_forces.cc
-  optimize_stiffness.cc)
+  optimize_stiffness.cc
+  stiffness_safeguard.cc)

@@ -399,6 +399,14 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
         return false;
     }
   }
+  if (options.safeguard.num_validation_loads > 0) {
+    // One factorization in memory at a time: the safeguard solves with its own.
+    energy.reset();
+    if (!ApplyStiffnessSafeguard(setup, options.safeguard, &result->s, &result->safeguard, error))
+      return false;
+    energy = make_energy(guards.cols() > 0);
+    if (!energy->Initialize(error)) return false;
+  }
   result->optimization_seconds = SecondsSince(opt_start);
   std::string ignored;
   if (energy->Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {

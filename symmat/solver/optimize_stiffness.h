@@ -25,6 +25,7 @@
 #include "symmat/scene/static_setup.h"
 #include "symmat/solver/bounded_lbfgs.h"
 #include "symmat/solver/compress_training_forces.h"
+#include "symmat/solver/stiffness_safeguard.h"
 
 namespace symmat {
 
@@ -90,6 +91,9 @@ struct StiffnessOptimizationOptions {
   // weighted like the probe loads, with their group's share known_share.
   Eigen::MatrixXd known_loads;
   double known_share = 1.0;
+  // After the runs: s stepped back towards 1 until no validation load is more asymmetric than at
+  // s = 1 (stiffness_safeguard.h); num_validation_loads = 0 turns it off.
+  StiffnessSafeguardOptions safeguard;
   // Print progress lines to stderr (every iteration up to 10, then every 10th).
   bool progress = true;
   // Trust region: refuse residual forms with a Jacobian larger than this.
@@ -121,6 +125,7 @@ struct StiffnessOptimizationResult {
   bool guards_activated = false;
   int guard_activation_iteration = 0;
   bool guards_restarted = false;
+  StiffnessSafeguardResult safeguard;  // s is the safeguarded scales
 };
 
 // Returns false (with *error) only when nothing usable was produced (bad options, training
