@@ -1,6 +1,7 @@
 #include "symmat/solver/stiffness_safeguard.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "symmat/scene/evaluate_loads.h"
@@ -47,7 +48,7 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
     }
     if (worst >= options.min_ratio) {
       result->step = t;
-      result->worst_ratio = worst;
+      result->worst_ratio = std::isfinite(worst) ? worst : 1.0;  // infinite: all symmetric
       *s = candidate;
       return true;
     }

@@ -106,6 +106,7 @@ TEST(StiffnessSafeguard, KeepsScalesThatLeaveASymmetricMeshSymmetric) {
   ASSERT_TRUE(ApplyStiffnessSafeguard(*setup, StiffnessSafeguardOptions(), &s, &result, &error))
       << error;
   EXPECT_EQ(result.step, 1.0);
+  EXPECT_EQ(result.worst_ratio, 1.0);
   EXPECT_EQ(s, symmetric_s);
 }
 
