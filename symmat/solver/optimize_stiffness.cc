@@ -399,21 +399,31 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
         return false;
     }
   }
+  // The final values at the optimizer's s, then the safeguard (with its own factorizations, so
+  // the energy's is released first); only a stepped-back s needs them evaluated again.
+  auto record_final_values = [&] {
+    std::string ignored;
+    if (energy->Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
+      result->guard_ratios = energy->last_guard_ratios();
+      result->final_guard_penalty = energy->last_guard_penalty();
+      result->final_asymmetry -= options.guard_weight * result->final_guard_penalty;
+      result->final_regularizer = regularizer.Value(result->s);
+    }
+  };
+  // The optimization's time counts the safeguard, not the evaluations of the final values.
+  result->optimization_seconds = SecondsSince(opt_start);
+  record_final_values();
   if (options.safeguard.num_validation_loads > 0) {
-    // One factorization in memory at a time: the safeguard solves with its own.
     energy.reset();
+    const auto safeguard_start = std::chrono::steady_clock::now();
     if (!ApplyStiffnessSafeguard(setup, options.safeguard, &result->s, &result->safeguard, error))
       return false;
-    energy = make_energy(guards.cols() > 0);
-    if (!energy->Initialize(error)) return false;
-  }
-  result->optimization_seconds = SecondsSince(opt_start);
-  std::string ignored;
-  if (energy->Evaluate(result->s, &result->final_asymmetry, nullptr, &ignored)) {
-    result->guard_ratios = energy->last_guard_ratios();
-    result->final_guard_penalty = energy->last_guard_penalty();
-    result->final_asymmetry -= options.guard_weight * result->final_guard_penalty;
-    result->final_regularizer = regularizer.Value(result->s);
+    result->optimization_seconds += SecondsSince(safeguard_start);
+    if (result->safeguard.step < 1) {
+      energy = make_energy(guards.cols() > 0);
+      if (!energy->Initialize(error)) return false;
+      record_final_values();
+    }
   }
   return true;
 }
