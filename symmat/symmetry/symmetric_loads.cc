@@ -165,14 +165,17 @@ LoadDensity RandomFieldLoad(const TetMesh& mesh, const SymmetryGroup& group, uns
 }
 
 // The unit direction along the fixed set that the bumps and bands call axial: -z projected on
-// the fixed set, or -y where -z is normal to it.
+// the fixed set, or, where -z is (nearly) normal to it, whichever of -y and -x projects longer
+// (-x for an axis along x, whose fixed set is normal to both -z and -y).
 Eigen::Vector3d AxialDirection(const FixedSet& fs) {
-  Eigen::Vector3d axial =
-      (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, 0, -1);
-  if (axial.norm() < 1e-6)
-    axial = (Eigen::Matrix3d::Identity() - fs.normal_projector) * Eigen::Vector3d(0, -1, 0);
-  axial.normalize();
-  return axial;
+  const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() - fs.normal_projector;
+  Eigen::Vector3d axial = along * Eigen::Vector3d(0, 0, -1);
+  if (axial.norm() < 1e-6) {
+    const Eigen::Vector3d y = along * Eigen::Vector3d(0, -1, 0);
+    const Eigen::Vector3d x = along * Eigen::Vector3d(-1, 0, 0);
+    axial = y.norm() >= x.norm() ? y : x;
+  }
+  return axial.normalized();
 }
 
 // A Gaussian bump of width 0.2 (tip: 0.1; in half bounding-box diagonals) at a random node (tip:

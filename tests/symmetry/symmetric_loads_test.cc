@@ -86,6 +86,16 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
   cases.push_back(
       {testing::RotatedAnnularWedge(5),
        std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 5)});
+  // An axis along x, whose fixed set is normal to both -z and -y (the axial direction is -x).
+  {
+    TetMesh turned = testing::RotatedQuadrantBox();
+    for (Eigen::Index n = 0; n < turned.V.rows(); ++n) {
+      const Eigen::RowVector3d x = turned.V.row(n);
+      turned.V.row(n) << x[2], x[0], x[1];  // z -> x, x -> y, y -> z: a proper rotation
+    }
+    cases.push_back({turned, std::make_unique<CyclicRotation>(Eigen::Vector3d::Zero(),
+                                                              Eigen::Vector3d::UnitX(), 4)});
+  }
   cases.push_back(
       {testing::TwiceMirroredQuarterBox(), std::make_unique<testing::TwoPerpendicularMirrors>()});
   cases.push_back({testing::TwiceMirroredQuarterBox(),
@@ -123,6 +133,7 @@ TEST(LoadSymmetryDefect, IsRoundingOnlyForEveryAcceptedLoad) {
           << c.group->Name() << " " << name;
       // Not trivially zero.
       const Eigen::VectorXd f = DiscretizeLoad(c.mesh, load.density, NodalVolumes(c.mesh));
+      EXPECT_TRUE(f.allFinite()) << c.group->Name() << " " << name;
       EXPECT_GT(f.norm(), 0) << name;
     }
   }
