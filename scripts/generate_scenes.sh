@@ -47,6 +47,8 @@ COMMITTED=(
   "wheel3_graded_3k   wheel3_graded    0.09"
   "prop4_pitched_4k   prop4_pitched    0.06"
   "star12_graded_6k   star12_graded    0.11"
+  "plate_d2_5k        plate_d2         0.09"
+  "flange6_5k         flange6          0.1"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
