@@ -62,7 +62,7 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
   }
   std::unique_ptr<StaticSetup> setup =
       StaticSetup::Create(mesh, *scene.group, scene.fixed_regions, scene.config.material, &warnings,
-                          error, scene.config.constraints);
+                          error, scene.config.constraints, scene.config.load_integration);
   if (!setup) {
     *error = flag + *error;
     return false;
@@ -73,7 +73,7 @@ bool CompareWithReferenceMesh(const symmat::cli::LoadedScene& scene,
     std::fprintf(stderr, "%swarning: %s\n", flag.c_str(), w.c_str());
   Eigen::MatrixXd loads, U;
   if (!DiscretizeNamedLoads(names, mesh, *scene.group, setup->nodal_volumes(),
-                            setup->boundary_areas(), &loads, error) ||
+                            setup->boundary_areas(), setup->load_integration(), &loads, error) ||
       !setup->Solve(Eigen::VectorXd::Ones(mesh.num_tets()), loads, &U, error)) {
     *error = flag + *error;
     return false;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   Eigen::MatrixXd loads;
   if (!cli::ResolveLoadNames(scene, FLAGS_load, &names, &error) ||
-      !cli::BuildLoads(scene, names, &loads, &error)) {
+      !cli::BuildLoads(scene, names, scene.setup->load_integration(), &loads, &error)) {
     return Fail(error);
   }
   std::vector<LoadEvaluation> evaluations;

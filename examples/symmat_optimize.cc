@@ -49,6 +49,9 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30,
              "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
+DEFINE_string(probe_integration, "nodal",
+              "How the probe bumps become nodal forces: nodal (lumped) or consistent (the "
+              "Galerkin load; --load_integration names the other loads').");
 DEFINE_string(end_pull_guards, "default",
               "Guard loads outward:P, radial pulls on the outer P percent of the distance from "
               "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped); "
@@ -145,6 +148,11 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
+  if (!ParseLoadIntegration(FLAGS_probe_integration, &options->probe_integration)) {
+    *error = "--probe_integration: expected consistent or nodal, got '" +
+             FLAGS_probe_integration + "'";
+    return false;
+  }
   options->guard_weight = FLAGS_guard_weight;
   if (!(FLAGS_guard_weight >= 0)) return *error = "--guard_weight must be non-negative", false;
   if (FLAGS_guard_activation == "always") {
@@ -257,7 +265,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < FLAGS_num_held_out; ++k)
     names.push_back("random:" + std::to_string(1001 + k));
   Eigen::MatrixXd loads;
-  if (!cli::BuildLoads(scene, names, &loads, &error)) return Fail(error);
+  if (!cli::BuildLoads(scene, names, scene.setup->load_integration(), &loads, &error))
+    return Fail(error);
   const bool train_on_loads = FLAGS_train_on_loads == "scene" ? scene.config.train_on_loads
                                                               : FLAGS_train_on_loads == "true";
   if (train_on_loads) options.known_loads = loads.leftCols(num_named);
@@ -426,7 +435,12 @@ int main(int argc, char** argv) {
     mass_options.max_acceleration_change = FLAGS_mass_max_acceleration_change;
     mass_options.max_frequency_change = FLAGS_mass_max_frequency_change;
     mass_options.progress = FLAGS_progress;
-    if (!cli::RunMassStep(scene, result.s, names, loads, num_named, mass_options, FLAGS_output,
+    // Accelerations a = M^-1 f with the lumped mass: the loads lumped the same way, so that a
+    // symmetric density gives symmetric accelerations at rest on any mesh (symmetric_loads.h).
+    Eigen::MatrixXd mass_loads;
+    if (!cli::BuildLoads(scene, names, LoadIntegration::kNodal, &mass_loads, &error))
+      return Fail(error);
+    if (!cli::RunMassStep(scene, result.s, names, mass_loads, num_named, mass_options, FLAGS_output,
                           &report, &error)) {
       return Fail("--optimize_mass: " + error);
     }

@@ -211,9 +211,10 @@ int main(int argc, char** argv) {
   if (!MakeSymmetricLoad(FLAGS_scenario_load, scene.mesh, *scene.group, &scenario_load, &error)) {
     return Fail("--scenario_load: " + error);
   }
-  const Eigen::VectorXd load = DiscretizeLoad(scene.mesh, scenario_load,
-                                              scene.setup->nodal_volumes(),
-                                              scene.setup->boundary_areas());
+  // Lumped like the mass, so that a symmetric density accelerates symmetrically at rest.
+  const Eigen::VectorXd load =
+      DiscretizeLoad(scene.mesh, scenario_load, scene.setup->nodal_volumes(),
+                     scene.setup->boundary_areas(), LoadIntegration::kNodal);
   const Markers markers = ChooseMarkers(scene.mesh, *scene.group, scene.setup->node_is_fixed());
   std::printf(
       "symmat_simulate: %s: %d nodes, %d tets, %s elasticity, h = %g, %g s, %s of '%s'; markers at "

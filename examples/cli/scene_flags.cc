@@ -32,6 +32,12 @@ DEFINE_string(constraints, "dirichlet",
               "exactly), point_pairs "
               "(those nodes and their images under the group, by stiff springs: a symmetric set, "
               "the paper's model).");
+DEFINE_string(load_integration, "nodal",
+              "How the static step's body-force loads (the reported, guard and validation loads) "
+              "become nodal forces. Options are: nodal (the density at the node times the nodal "
+              "volume, METHOD.md section 8's convention), consistent (the Galerkin load, the "
+              "integral of N_n b: a symmetric density has a symmetric resultant on any mesh). The "
+              "mass step and symmat_simulate always lump, like the mass.");
 DEFINE_double(youngs_modulus, 1e4, "Young's modulus E of the unscaled material.");
 DEFINE_double(poisson_ratio, 0.3, "Poisson's ratio nu.");
 DEFINE_double(density, 1.0, "Mass density (lumped mass).");
@@ -180,6 +186,12 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
     *error = "--constraints: expected dirichlet or point_pairs, got '" + FLAGS_constraints + "'";
     return false;
   }
+  if (FlagSet("load_integration") &&
+      !ParseLoadIntegration(FLAGS_load_integration, &config.load_integration)) {
+    *error = "--load_integration: expected consistent or nodal, got '" + FLAGS_load_integration +
+             "'";
+    return false;
+  }
   if (FlagSet("youngs_modulus") || !scene_given)
     config.material.youngs_modulus = FLAGS_youngs_modulus;
   if (FlagSet("poisson_ratio") || !scene_given) config.material.poisson_ratio = FLAGS_poisson_ratio;
@@ -202,7 +214,8 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   }
   std::vector<std::string> warnings;
   scene->setup = StaticSetup::Create(scene->mesh, *scene->group, scene->fixed_regions,
-                                     config.material, &warnings, error, config.constraints);
+                                     config.material, &warnings, error, config.constraints,
+                                     config.load_integration);
   if (!scene->setup) return false;
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return ReadMaterial(FLAGS_material, scene, error);
@@ -251,9 +264,9 @@ bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
 }
 
 bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names,
-                Eigen::MatrixXd* loads, std::string* error) {
+                LoadIntegration integration, Eigen::MatrixXd* loads, std::string* error) {
   if (!DiscretizeNamedLoads(names, scene.mesh, *scene.group, scene.setup->nodal_volumes(),
-                            scene.setup->boundary_areas(), loads, error)) {
+                            scene.setup->boundary_areas(), integration, loads, error)) {
     *error = "--load: " + *error;
     return false;
   }

@@ -56,9 +56,9 @@ bool LoadScene(LoadedScene* scene, std::string* error);
 bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
                       std::vector<std::string>* names, std::string* error);
 
-// Nodal forces (3 #V by L) of the named loads.
+// Nodal forces (3 #V by L) of the named loads, the body forces by `integration`.
 bool BuildLoads(const LoadedScene& scene, const std::vector<std::string>& names,
-                Eigen::MatrixXd* loads, std::string* error);
+                LoadIntegration integration, Eigen::MatrixXd* loads, std::string* error);
 
 bool ParseEncoding(const std::string& flag, VtuEncoding* encoding, std::string* error);
 

@@ -67,7 +67,8 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s,
   for (int k = 0; k < n; ++k) result->validation_loads.push_back("bump:" + std::to_string(501 + k));
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
-                            setup.nodal_volumes(), setup.boundary_areas(), &loads, error)) {
+                            setup.nodal_volumes(), setup.boundary_areas(), LoadIntegration::kNodal,
+                            &loads, error)) {
     return false;
   }
   constexpr int kFrequencies = 5;
@@ -133,8 +134,10 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s,
       result->training_loads.push_back(name);
   }
   Eigen::MatrixXd loads;
+  // Lumped like the mass (a = M^-1 f at rest): symmetric densities accelerate symmetrically.
   if (!DiscretizeNamedLoads(result->training_loads, setup.mesh(), setup.group(),
-                            setup.nodal_volumes(), setup.boundary_areas(), &loads, error)) {
+                            setup.nodal_volumes(), setup.boundary_areas(), LoadIntegration::kNodal,
+                            &loads, error)) {
     return false;
   }
 

@@ -36,8 +36,9 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
     return false;
   }
   static const std::set<std::string> kKeys = {
-      "name", "mesh",        "youngs_modulus", "poisson_ratio",  "density", "symmetry",
-      "fix",  "constraints", "loads",          "train_on_loads", "dynamics"};
+      "name",        "mesh",     "youngs_modulus", "poisson_ratio",
+      "density",     "symmetry", "fix",            "constraints",
+      "load_integration", "loads", "train_on_loads", "dynamics"};
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (!kKeys.count(it.key())) {
       *error = path + ": unknown key \"" + it.key() + "\"";
@@ -81,6 +82,10 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
   if (!get_string("constraints", false, &constraints)) return false;
   if (!ParseConstraintModel(constraints, &scene->constraints))
     return bad("constraints", "\"dirichlet\" or \"point_pairs\"");
+  std::string load_integration = "nodal";
+  if (!get_string("load_integration", false, &load_integration)) return false;
+  if (!ParseLoadIntegration(load_integration, &scene->load_integration))
+    return bad("load_integration", "\"consistent\" or \"nodal\"");
   if (json.contains("loads")) {
     if (!json["loads"].is_array()) return bad("loads", "an array of load names");
     scene->loads.clear();

@@ -7,6 +7,7 @@
 //     "symmetry": "reflection:0,0,0:1,0,0",    the --symmetry grammar
 //     "fix": "slab:0,0,0:1,0,0:0.3",           the --fix grammar
 //     "constraints": "dirichlet",              or "point_pairs" (static_setup.h)
+//     "load_integration": "nodal",             or "consistent" (symmetric_loads.h)
 //     "loads": ["down_ends", "outward"],       loads the scene will see, when known
 //     "train_on_loads": false,                 train on these loads beside the modes
 //     "dynamics": false                        whether mass optimization is wanted
@@ -31,6 +32,7 @@ struct SceneConfig {
   std::string symmetry;
   std::string fix;
   ConstraintModel constraints = ConstraintModel::kDirichlet;
+  LoadIntegration load_integration = LoadIntegration::kNodal;
   std::vector<std::string> loads;
   bool train_on_loads = false;
   bool dynamics = false;

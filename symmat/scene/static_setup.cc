@@ -117,7 +117,8 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
                                                  const std::vector<FixedRegion>& fixed_regions,
                                                  const MaterialParameters& material,
                                                  std::vector<std::string>* warnings,
-                                                 std::string* error, ConstraintModel constraints) {
+                                                 std::string* error, ConstraintModel constraints,
+                                                 LoadIntegration load_integration) {
   const double diagonal = BoundingBoxDiagonal(mesh);
   if (!ValidateSymmetryGroup(group, diagonal, error)) return nullptr;
   if (!(material.youngs_modulus > 0) ||
@@ -138,6 +139,7 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   if (!CheckSupportsHoldRigidMotions(mesh, setup->node_is_fixed_, diagonal, error)) return nullptr;
   setup->locator_ = std::make_unique<PointLocator>(mesh, setup->boundary_.F);
   setup->constraints_ = constraints;
+  setup->load_integration_ = load_integration;
   if (constraints == ConstraintModel::kPointPairs) {
     // The region's nodes (which hold every rigid motion, checked above) and their images.
     setup->constraint_points_ =

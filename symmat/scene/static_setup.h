@@ -35,6 +35,7 @@
 #include "symmat/symmetry/asymmetry_operator.h"
 #include "symmat/symmetry/mesh_size_contrast.h"
 #include "symmat/symmetry/point_locator.h"
+#include "symmat/symmetry/symmetric_loads.h"
 #include "symmat/symmetry/symmetry_group.h"
 
 namespace symmat {
@@ -56,12 +57,14 @@ class StaticSetup {
   // mesh and group must outlive the setup. warnings (may be null) receives non-fatal findings.
   // constraints: kPointPairs leaves every node free and adds the penalty springs of
   // SymmetricPointConstraints (point_constraints.h) to K(s), with kappa = kPenaltyFactor times
-  // the mean diagonal of K(1).
+  // the mean diagonal of K(1). load_integration: how the static step's body-force loads become
+  // nodal forces (training probes, guards, validation and reported loads; symmetric_loads.h).
   static std::unique_ptr<StaticSetup> Create(
       const TetMesh& mesh, const SymmetryGroup& group,
       const std::vector<FixedRegion>& fixed_regions, const MaterialParameters& material,
       std::vector<std::string>* warnings, std::string* error,
-      ConstraintModel constraints = ConstraintModel::kDirichlet);
+      ConstraintModel constraints = ConstraintModel::kDirichlet,
+      LoadIntegration load_integration = LoadIntegration::kNodal);
   static constexpr double kPenaltyFactor = 1e4;
   // Above this 95th-percentile mesh-size contrast Create warns (BUILD_NOTES.md, "The hard case").
   static constexpr double kLargeMeshSizeContrast = 4;
@@ -76,6 +79,7 @@ class StaticSetup {
   const BoundarySurface& boundary() const { return boundary_; }
   const std::vector<bool>& node_is_fixed() const { return node_is_fixed_; }
   ConstraintModel constraints() const { return constraints_; }
+  LoadIntegration load_integration() const { return load_integration_; }
   // kPointPairs: the constrained points (empty for kDirichlet).
   const std::vector<PointConstraint>& constraint_points() const { return constraint_points_; }
   int num_fixed_nodes() const;
@@ -108,6 +112,7 @@ class StaticSetup {
   BoundarySurface boundary_;
   std::vector<bool> node_is_fixed_;
   ConstraintModel constraints_ = ConstraintModel::kDirichlet;
+  LoadIntegration load_integration_ = LoadIntegration::kNodal;
   std::vector<PointConstraint> constraint_points_;
   std::unique_ptr<StiffnessAssembler> assembler_;
   std::unique_ptr<PointLocator> locator_;

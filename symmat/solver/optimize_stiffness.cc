@@ -42,12 +42,12 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
   }
   Eigen::MatrixXd pull_forces, user_forces;
   if (!DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), &pull_forces, error)) {
+                            setup.boundary_areas(), setup.load_integration(), &pull_forces, error)) {
     *error = "end-pull guards: " + *error;
     return false;
   }
   if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), &user_forces, error)) {
+                            setup.boundary_areas(), setup.load_integration(), &user_forces, error)) {
     *error = "guard loads: " + *error;
     return false;
   }
@@ -328,7 +328,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     for (int j = 1; j <= options.num_probe_loads; ++j) names.push_back("bump:" + std::to_string(j));
     Eigen::MatrixXd probes;
     if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                              setup.boundary_areas(), &probes, error))
+                              setup.boundary_areas(), options.probe_integration, &probes, error))
       return false;
     groups.push_back(
         {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});

@@ -52,6 +52,9 @@ struct StiffnessOptimizationOptions {
   // weighted by its relative asymmetry; the group's share of F(1) is probe_share (the modes' is 1).
   int num_probe_loads = 30;
   double probe_share = 1.0;
+  // How the probe bumps become nodal forces. Lumped (kNodal) on a graded mesh, a bump a few
+  // elements wide has an asymmetric resultant, and the material learns to answer it.
+  LoadIntegration probe_integration = LoadIntegration::kNodal;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
   // enforced), entering the objective as guard_activation says. L-BFGS-B only: the trust

@@ -236,14 +236,14 @@ LoadDensity BandLoad(const FixedSet& fs, const SymmetryGroup& group, unsigned k)
 
 bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
                           const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
-                          const Eigen::VectorXd& boundary_areas, Eigen::MatrixXd* loads,
-                          std::string* error) {
+                          const Eigen::VectorXd& boundary_areas, LoadIntegration integration,
+                          Eigen::MatrixXd* loads, std::string* error) {
   loads->resize(3 * mesh.num_nodes(), static_cast<Eigen::Index>(names.size()));
   for (size_t j = 0; j < names.size(); ++j) {
     SymmetricLoad load;
     if (!MakeSymmetricLoad(names[j], mesh, group, &load, error)) return false;
     loads->col(static_cast<Eigen::Index>(j)) =
-        DiscretizeLoad(mesh, load, nodal_volumes, boundary_areas);
+        DiscretizeLoad(mesh, load, nodal_volumes, boundary_areas, integration);
   }
   return true;
 }
@@ -258,11 +258,47 @@ Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
   return f;
 }
 
+Eigen::VectorXd IntegrateBodyForce(const TetMesh& mesh, const LoadDensity& density) {
+  // The symmetric 4-point rule of degree 2: barycentric (a, b, b, b) and its permutations,
+  // weight V / 4 each.
+  constexpr double a = 0.5854101966249685, b = 0.1381966011250105;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
+  for (int t = 0; t < mesh.num_tets(); ++t) {
+    const Eigen::Vector4i tet = mesh.T.row(t).transpose();
+    Eigen::Matrix<double, 3, 4> X;
+    for (int k = 0; k < 4; ++k) X.col(k) = mesh.V.row(tet[k]).transpose();
+    Eigen::Matrix3d edges;
+    for (int k = 0; k < 3; ++k) edges.col(k) = X.col(k + 1) - X.col(0);
+    const double quarter_volume = std::abs(edges.determinant()) / 24.0;
+    for (int q = 0; q < 4; ++q) {
+      Eigen::Vector4d lambda = Eigen::Vector4d::Constant(b);
+      lambda[q] = a;
+      const Eigen::Vector3d value = density(X * lambda) * quarter_volume;
+      for (int k = 0; k < 4; ++k) f.segment<3>(3 * tet[k]) += lambda[k] * value;
+    }
+  }
+  return f;
+}
+
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const SymmetricLoad& load,
                                const Eigen::VectorXd& nodal_volumes,
-                               const Eigen::VectorXd& boundary_areas) {
-  return DiscretizeLoad(mesh, load.density,
-                        load.measure == LoadMeasure::kVolume ? nodal_volumes : boundary_areas);
+                               const Eigen::VectorXd& boundary_areas, LoadIntegration integration) {
+  if (load.measure == LoadMeasure::kBoundaryArea)
+    return DiscretizeLoad(mesh, load.density, boundary_areas);
+  return integration == LoadIntegration::kConsistent ? IntegrateBodyForce(mesh, load.density)
+                                                     : DiscretizeLoad(mesh, load.density,
+                                                                      nodal_volumes);
+}
+
+bool ParseLoadIntegration(const std::string& text, LoadIntegration* integration) {
+  if (text == "consistent") {
+    *integration = LoadIntegration::kConsistent;
+  } else if (text == "nodal") {
+    *integration = LoadIntegration::kNodal;
+  } else {
+    return false;
+  }
+  return true;
 }
 
 double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,

@@ -67,22 +67,40 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
 std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
                                                       const SymmetryGroup& group, int degree);
 
+// How a body-force density b becomes nodal forces (a traction always takes the boundary areas).
+enum class LoadIntegration {
+  // The Galerkin load f_n = integral of N_n b over the mesh (IntegrateBodyForce): a symmetric
+  // density gives a symmetric resultant on any mesh, up to the rule's error.
+  kConsistent,
+  // f_n = b(x_n) V_n with the nodal volumes: exact for a constant b only; on a graded mesh a load
+  // that varies over a few elements gets an asymmetric resultant (2% on plate_d2_5k's
+  // down_ends). What pairs with a lumped mass, so the mass step and the dynamics use it.
+  kNodal,
+};
+
 // Nodal forces f_n = density(x_n) w_n (3 #V, node-major) for nodal weights w (#V): the nodal
 // volumes (NodalVolumes) for a body force, the boundary areas (BoundaryNodeAreas) for a traction.
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const LoadDensity& density,
                                const Eigen::VectorXd& nodal_weights);
 
-// The nodal forces of `load`, weighted by the measure it names.
+// f_n = sum over the tets of the integral of N_n density (3 #V, node-major), by the 4-point rule
+// of degree 2 on each tet (exact for a density of degree 1).
+Eigen::VectorXd IntegrateBodyForce(const TetMesh& mesh, const LoadDensity& density);
+
+// The nodal forces of `load`: a body force by `integration`, a traction by the boundary areas.
 Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const SymmetricLoad& load,
                                const Eigen::VectorXd& nodal_volumes,
-                               const Eigen::VectorXd& boundary_areas);
+                               const Eigen::VectorXd& boundary_areas, LoadIntegration integration);
 
 // The nodal forces of named loads, one column each (3 #V by names.size()): MakeSymmetricLoad then
 // DiscretizeLoad. False with the message of the first name that fails.
 bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& mesh,
                           const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
-                          const Eigen::VectorXd& boundary_areas, Eigen::MatrixXd* loads,
-                          std::string* error);
+                          const Eigen::VectorXd& boundary_areas, LoadIntegration integration,
+                          Eigen::MatrixXd* loads, std::string* error);
+
+// "consistent" or "nodal"; false for anything else.
+bool ParseLoadIntegration(const std::string& text, LoadIntegration* integration);
 
 // Largest |b(g x) - T b(x)| over the mesh nodes relative to the largest |b|.
 double LoadSymmetryDefect(const TetMesh& mesh, const SymmetryGroup& group,

@@ -335,6 +335,9 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --mass_samples=surface" + kQuick,
                 {"--mass_samples", "surface"});
   ExpectFailure(kEval, Cuboid() + " --constraints=glue", {"--constraints", "glue"});
+  ExpectFailure(kEval, Cuboid() + " --load_integration=exact", {"--load_integration", "exact"});
+  ExpectFailure(kOptimize, Cuboid() + " --probe_integration=exact" + kQuick,
+                {"--probe_integration", "exact"});
   ExpectFailure(kOptimize, Cuboid() + " --mass_safeguard_steps=0" + kQuick,
                 {"--mass_safeguard_steps"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_weight=-1" + kQuick, {"--guard_weight"});

@@ -72,13 +72,15 @@ TEST(ReadSceneConfig, ReadsEveryFieldOfAScene) {
   EXPECT_EQ(scene.loads, (std::vector<std::string>{"down_ends", "spin", "outward"}));
   EXPECT_TRUE(scene.dynamics);
   EXPECT_FALSE(scene.train_on_loads);
-  EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);  // the default
+  EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);        // the default
+  EXPECT_EQ(scene.load_integration, LoadIntegration::kNodal);         // the default
   const std::string path = WriteScene(
       "point_pairs.json",
       R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",
-                              "constraints": "point_pairs"})");
+                              "constraints": "point_pairs", "load_integration": "consistent"})");
   ASSERT_TRUE(ReadSceneConfig(path, &scene, &error)) << error;
   EXPECT_EQ(scene.constraints, ConstraintModel::kPointPairs);
+  EXPECT_EQ(scene.load_integration, LoadIntegration::kConsistent);
 }
 
 TEST(ReadSceneConfig, ResolvesTheMeshAgainstTheSceneFolderAndKeepsAbsolutePaths) {
@@ -134,6 +136,9 @@ TEST(ReadSceneConfig, RejectsValuesOfTheWrongType) {
   ExpectRejected("constraints_glue.json",
                  "{\"mesh\": \"m.msh\", \"constraints\": \"glue\", " + base + "}",
                  "\"constraints\" must be \"dirichlet\" or \"point_pairs\"");
+  ExpectRejected("integration_exact.json",
+                 "{\"mesh\": \"m.msh\", \"load_integration\": \"exact\", " + base + "}",
+                 "\"load_integration\" must be \"consistent\" or \"nodal\"");
   ExpectRejected("loads_string.json", "{\"mesh\": \"m.msh\", \"loads\": \"gravity\", " + base + "}",
                  "\"loads\" must be an array");
   ExpectRejected("loads_number.json",

@@ -254,7 +254,7 @@ TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingW
   ASSERT_TRUE(setup) << error;
   Eigen::MatrixXd outward;
   ASSERT_TRUE(DiscretizeNamedLoads({"outward"}, mesh, *group, setup->nodal_volumes(),
-                                   setup->boundary_areas(), &outward, &error));
+                                   setup->boundary_areas(), setup->load_integration(), &outward, &error));
   auto outward_l2_rel = [&](const Eigen::VectorXd& s) {
     std::vector<LoadEvaluation> evaluation;
     EXPECT_TRUE(EvaluateLoads(*setup, s, outward, &evaluation, &error)) << error;
@@ -315,6 +315,26 @@ TEST(OptimizeStiffness, GivesTheSameScalesWhenLengthsAndModulusAreRescaled) {
         << "length x" << length << ", E x" << modulus
         << ": |ds|_inf = " << (result.s - reference.s).lpNorm<Eigen::Infinity>();
   }
+}
+
+TEST(OptimizeStiffness, IntegratesTheProbeLoadsAsAsked) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  StiffnessOptimizationOptions options = FastOptions(1);
+  options.probe_integration = LoadIntegration::kConsistent;
+  options.force_compression = 0;  // keep the training forces as they are
+  StiffnessOptimizationResult result;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+  ASSERT_EQ(result.training.F.cols(), 10 + 5);
+  Eigen::MatrixXd bumps(3 * c.mesh.num_nodes(), 5);
+  for (int j = 0; j < 5; ++j) {
+    SymmetricLoad load;
+    ASSERT_TRUE(MakeSymmetricLoad("bump:" + std::to_string(j + 1), c.mesh, *c.group, &load, &error))
+        << error;
+    bumps.col(j) = IntegrateBodyForce(c.mesh, load.density);
+  }
+  EXPECT_TRUE(result.training.F.rightCols(5).isApprox(RestrictRows(c.setup->dofs(), bumps), 1e-14));
 }
 
 TEST(OptimizeStiffness, IsDeterministic) {

@@ -232,7 +232,7 @@ TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOn
   Eigen::MatrixXd loads;
   std::string error;
   ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3", "surface:3"}, mesh, mirror, volumes,
-                                   areas, &loads, &error))
+                                   areas, LoadIntegration::kNodal, &loads, &error))
       << error;
   ASSERT_EQ(loads.rows(), 3 * mesh.num_nodes());
   ASSERT_EQ(loads.cols(), 3);
@@ -240,9 +240,58 @@ TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOn
   ASSERT_TRUE(MakeSymmetricLoad("random:3", mesh, mirror, &random3, &error));
   EXPECT_EQ(loads.col(1), DiscretizeLoad(mesh, random3.density, volumes));
   EXPECT_EQ(loads.col(2), DiscretizeLoad(mesh, random3.density, areas));
+  // Consistent: the body forces integrated, the traction as before.
+  Eigen::MatrixXd consistent;
+  ASSERT_TRUE(DiscretizeNamedLoads({"gravity", "random:3", "surface:3"}, mesh, mirror, volumes,
+                                   areas, LoadIntegration::kConsistent, &consistent, &error))
+      << error;
+  EXPECT_EQ(consistent.col(1), IntegrateBodyForce(mesh, random3.density));
+  EXPECT_EQ(consistent.col(2), loads.col(2));
   EXPECT_FALSE(DiscretizeNamedLoads({"gravity", "spin", "wind"}, mesh, mirror, volumes, areas,
-                                    &loads, &error));
+                                    LoadIntegration::kNodal, &loads, &error));
   EXPECT_TRUE(HasText(error, "spin")) << error;
+}
+
+TEST(IntegrateBodyForce, IsExactForALinearDensity) {
+  // Box [-1, 1] x [-0.5, 0.5]^2 and b(x) = (1 + 2x - y, 3z, 0.5): the nodal forces sum to the
+  // integral of b, and sum x_n f_n to the integral of x b (sum_n x_n N_n = x for linear tets).
+  const TetMesh mesh = testing::MakeBoxMesh({-1, -0.5, -0.5}, {1, 0.5, 0.5}, 5, 3, 2);
+  const LoadDensity b = [](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(1 + 2 * x.x() - x.y(), 3 * x.z(), 0.5);
+  };
+  const Eigen::VectorXd f = IntegrateBodyForce(mesh, b);
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  double x_moment = 0;  // integral of x b_x
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    total += f.segment<3>(3 * n);
+    x_moment += mesh.V(n, 0) * f[3 * n];
+  }
+  EXPECT_NEAR(total.x(), 2.0, 1e-12);  // volume 2, the odd terms vanish
+  EXPECT_NEAR(total.y(), 0.0, 1e-12);
+  EXPECT_NEAR(total.z(), 1.0, 1e-12);
+  EXPECT_NEAR(x_moment, 4.0 / 3.0, 1e-12);  // 2 times the integral of x^2 over [-1, 1]
+}
+
+TEST(IntegrateBodyForce, GivesAnEndLoadOnAGradedMeshASymmetricResultant) {
+  // plate_d2_5k's down_ends rises over the outer quarter of the radius, a few of its graded
+  // elements: lumped, the half x > 0 gets 2% less force than the half x < 0.
+  const TetMesh mesh = testing::ReadSceneMesh("plate_d2_5k.msh");
+  const Dihedral group(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2,
+                       Eigen::Vector3d::UnitY());
+  SymmetricLoad load;
+  std::string error;
+  ASSERT_TRUE(MakeSymmetricLoad("down_ends", mesh, group, &load, &error)) << error;
+  auto half_ratio = [&](const Eigen::VectorXd& f) {
+    double positive = 0, negative = 0;
+    for (int n = 0; n < mesh.num_nodes(); ++n)
+      (mesh.V(n, 0) > 0 ? positive : negative) += f[3 * n + 2];
+    return positive / negative;
+  };
+  const Eigen::VectorXd lumped = DiscretizeLoad(mesh, load.density, NodalVolumes(mesh));
+  const Eigen::VectorXd consistent = IntegrateBodyForce(mesh, load.density);
+  EXPECT_GT(std::abs(half_ratio(lumped) - 1), 0.01);
+  EXPECT_LT(std::abs(half_ratio(consistent) - 1), 0.002);
+  EXPECT_NEAR(consistent.sum(), lumped.sum(), 0.05 * std::abs(lumped.sum()));
 }
 
 TEST(MakeSymmetricLoad, GivesASurfaceLoadAsATractionOnTheBoundaryOnly) {
@@ -256,7 +305,8 @@ TEST(MakeSymmetricLoad, GivesASurfaceLoadAsATractionOnTheBoundaryOnly) {
   EXPECT_EQ(random.measure, LoadMeasure::kVolume);
   const BoundarySurface boundary = ExtractBoundarySurface(mesh);
   const Eigen::VectorXd areas = BoundaryNodeAreas(mesh, boundary.F);
-  const Eigen::VectorXd f = DiscretizeLoad(mesh, surface, NodalVolumes(mesh), areas);
+  const Eigen::VectorXd f =
+      DiscretizeLoad(mesh, surface, NodalVolumes(mesh), areas, LoadIntegration::kConsistent);
   std::vector<bool> on_boundary(mesh.num_nodes(), false);
   for (int n : boundary.nodes) on_boundary[n] = true;
   int loaded = 0;
