@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> names = SymmetricLoadNames(mesh, group);
   names.push_back("random:1");
   Eigen::MatrixXd loads;
-  if (!DiscretizeNamedLoads(names, mesh, group, setup->nodal_volumes(), setup->boundary_areas(), setup->load_integration(),
-                            &loads, &error))
+  if (!DiscretizeNamedLoads(names, mesh, group, setup->nodal_volumes(), setup->boundary_areas(),
+                            setup->load_integration(), &loads, &error))
     return Fail(error);
 
   StiffnessOptimizationOptions options;

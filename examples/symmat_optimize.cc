@@ -149,8 +149,8 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
   if (!ParseLoadIntegration(FLAGS_probe_integration, &options->probe_integration)) {
-    *error = "--probe_integration: expected consistent or nodal, got '" +
-             FLAGS_probe_integration + "'";
+    *error =
+        "--probe_integration: expected consistent or nodal, got '" + FLAGS_probe_integration + "'";
     return false;
   }
   options->guard_weight = FLAGS_guard_weight;

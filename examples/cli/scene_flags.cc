@@ -188,8 +188,8 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   }
   if (FlagSet("load_integration") &&
       !ParseLoadIntegration(FLAGS_load_integration, &config.load_integration)) {
-    *error = "--load_integration: expected consistent or nodal, got '" + FLAGS_load_integration +
-             "'";
+    *error =
+        "--load_integration: expected consistent or nodal, got '" + FLAGS_load_integration + "'";
     return false;
   }
   if (FlagSet("youngs_modulus") || !scene_given)
@@ -213,9 +213,9 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
     return false;
   }
   std::vector<std::string> warnings;
-  scene->setup = StaticSetup::Create(scene->mesh, *scene->group, scene->fixed_regions,
-                                     config.material, &warnings, error, config.constraints,
-                                     config.load_integration);
+  scene->setup =
+      StaticSetup::Create(scene->mesh, *scene->group, scene->fixed_regions, config.material,
+                          &warnings, error, config.constraints, config.load_integration);
   if (!scene->setup) return false;
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return ReadMaterial(FLAGS_material, scene, error);

@@ -36,9 +36,8 @@ bool ReadSceneConfig(const std::string& path, SceneConfig* scene, std::string* e
     return false;
   }
   static const std::set<std::string> kKeys = {
-      "name",        "mesh",     "youngs_modulus", "poisson_ratio",
-      "density",     "symmetry", "fix",            "constraints",
-      "load_integration", "loads", "train_on_loads", "dynamics"};
+      "name", "mesh",        "youngs_modulus",   "poisson_ratio", "density",        "symmetry",
+      "fix",  "constraints", "load_integration", "loads",         "train_on_loads", "dynamics"};
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (!kKeys.count(it.key())) {
       *error = path + ": unknown key \"" + it.key() + "\"";

@@ -42,12 +42,14 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
   }
   Eigen::MatrixXd pull_forces, user_forces;
   if (!DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), setup.load_integration(), &pull_forces, error)) {
+                            setup.boundary_areas(), setup.load_integration(), &pull_forces,
+                            error)) {
     *error = "end-pull guards: " + *error;
     return false;
   }
   if (!DiscretizeNamedLoads(options.guard_loads, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), setup.load_integration(), &user_forces, error)) {
+                            setup.boundary_areas(), setup.load_integration(), &user_forces,
+                            error)) {
     *error = "guard loads: " + *error;
     return false;
   }

@@ -27,7 +27,8 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
       result->validation_loads.push_back(kind + std::to_string(501 + k));
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
-                            setup.nodal_volumes(), setup.boundary_areas(), setup.load_integration(), &loads, error))
+                            setup.nodal_volumes(), setup.boundary_areas(), setup.load_integration(),
+                            &loads, error))
     return false;
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(s->size());
   std::vector<LoadEvaluation> start, stepped;

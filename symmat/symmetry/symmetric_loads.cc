@@ -285,9 +285,9 @@ Eigen::VectorXd DiscretizeLoad(const TetMesh& mesh, const SymmetricLoad& load,
                                const Eigen::VectorXd& boundary_areas, LoadIntegration integration) {
   if (load.measure == LoadMeasure::kBoundaryArea)
     return DiscretizeLoad(mesh, load.density, boundary_areas);
-  return integration == LoadIntegration::kConsistent ? IntegrateBodyForce(mesh, load.density)
-                                                     : DiscretizeLoad(mesh, load.density,
-                                                                      nodal_volumes);
+  return integration == LoadIntegration::kConsistent
+             ? IntegrateBodyForce(mesh, load.density)
+             : DiscretizeLoad(mesh, load.density, nodal_volumes);
 }
 
 bool ParseLoadIntegration(const std::string& text, LoadIntegration* integration) {

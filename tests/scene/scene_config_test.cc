@@ -72,8 +72,8 @@ TEST(ReadSceneConfig, ReadsEveryFieldOfAScene) {
   EXPECT_EQ(scene.loads, (std::vector<std::string>{"down_ends", "spin", "outward"}));
   EXPECT_TRUE(scene.dynamics);
   EXPECT_FALSE(scene.train_on_loads);
-  EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);        // the default
-  EXPECT_EQ(scene.load_integration, LoadIntegration::kNodal);         // the default
+  EXPECT_EQ(scene.constraints, ConstraintModel::kDirichlet);   // the default
+  EXPECT_EQ(scene.load_integration, LoadIntegration::kNodal);  // the default
   const std::string path = WriteScene(
       "point_pairs.json",
       R"({"mesh": "m.msh", "symmetry": "reflection:0,0,0:1,0,0", "fix": "box:0,0,0,1,1,1",

@@ -254,7 +254,8 @@ TEST(OptimizeStiffness, EndPullGuardsKeepTheHeldOutPullOnTheWingTipsFromGettingW
   ASSERT_TRUE(setup) << error;
   Eigen::MatrixXd outward;
   ASSERT_TRUE(DiscretizeNamedLoads({"outward"}, mesh, *group, setup->nodal_volumes(),
-                                   setup->boundary_areas(), setup->load_integration(), &outward, &error));
+                                   setup->boundary_areas(), setup->load_integration(), &outward,
+                                   &error));
   auto outward_l2_rel = [&](const Eigen::VectorXd& s) {
     std::vector<LoadEvaluation> evaluation;
     EXPECT_TRUE(EvaluateLoads(*setup, s, outward, &evaluation, &error)) << error;

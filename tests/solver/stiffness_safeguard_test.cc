@@ -41,7 +41,8 @@ double WorstRatio(const StaticSetup& setup, const std::vector<std::string>& name
   Eigen::MatrixXd loads;
   std::string error;
   EXPECT_TRUE(DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                                   setup.boundary_areas(), setup.load_integration(), &loads, &error))
+                                   setup.boundary_areas(), setup.load_integration(), &loads,
+                                   &error))
       << error;
   std::vector<LoadEvaluation> before, after;
   EXPECT_TRUE(EvaluateLoads(setup, Eigen::VectorXd::Ones(s.size()), loads, &before, &error));
