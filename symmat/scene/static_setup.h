@@ -58,7 +58,8 @@ class StaticSetup {
   // constraints: kPointPairs leaves every node free and adds the penalty springs of
   // SymmetricPointConstraints (point_constraints.h) to K(s), with kappa = kPenaltyFactor times
   // the mean diagonal of K(1). load_integration: how the static step's body-force loads become
-  // nodal forces (training probes, guards, validation and reported loads; symmetric_loads.h).
+  // nodal forces (guard, validation and reported loads; the training probes have their own
+  // StiffnessOptimizationOptions::probe_integration; symmetric_loads.h).
   static std::unique_ptr<StaticSetup> Create(
       const TetMesh& mesh, const SymmetryGroup& group,
       const std::vector<FixedRegion>& fixed_regions, const MaterialParameters& material,
