@@ -266,12 +266,15 @@ Eigen::VectorXd IntegrateBodyForce(const TetMesh& mesh, const LoadDensity& densi
   constexpr double a = 0.5854101966249685, b = 0.1381966011250105;
   Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
   for (int t = 0; t < mesh.num_tets(); ++t) {
-    const Eigen::Matrix<double, 4, 3> X = TetCorners(mesh, t);
-    const double quarter_volume = std::abs(TetVolume(X)) / 4.0;
+    const Eigen::Matrix<double, 3, 4> X = TetCorners(mesh, t).transpose();
+    Eigen::Matrix3d edges;
+    for (int k = 0; k < 3; ++k) edges.col(k) = X.col(k + 1) - X.col(0);
+    // |det| / 24 = V / 4 in one rounding (the runs of BUILD_NOTES.md were made with it).
+    const double quarter_volume = std::abs(edges.determinant()) / 24.0;
     for (int q = 0; q < 4; ++q) {
       Eigen::Vector4d lambda = Eigen::Vector4d::Constant(b);
       lambda[q] = a;
-      const Eigen::Vector3d value = density(X.transpose() * lambda) * quarter_volume;
+      const Eigen::Vector3d value = density(X * lambda) * quarter_volume;
       for (int k = 0; k < 4; ++k) f.segment<3>(3 * mesh.T(t, k)) += lambda[k] * value;
     }
   }
