@@ -436,10 +436,14 @@ int main(int argc, char** argv) {
     mass_options.max_frequency_change = FLAGS_mass_max_frequency_change;
     mass_options.progress = FLAGS_progress;
     // Accelerations a = M^-1 f with the lumped mass: the loads lumped the same way, so that a
-    // symmetric density gives symmetric accelerations at rest on any mesh (symmetric_loads.h).
-    Eigen::MatrixXd mass_loads;
-    if (!cli::BuildLoads(scene, names, LoadIntegration::kNodal, &mass_loads, &error))
+    // symmetric density gives symmetric accelerations at rest on any mesh (symmetric_loads.h);
+    // rebuilt only when the static step integrated them.
+    Eigen::MatrixXd lumped_loads;
+    if (scene.setup->load_integration() != LoadIntegration::kNodal &&
+        !cli::BuildLoads(scene, names, LoadIntegration::kNodal, &lumped_loads, &error)) {
       return Fail(error);
+    }
+    const Eigen::MatrixXd& mass_loads = lumped_loads.size() > 0 ? lumped_loads : loads;
     if (!cli::RunMassStep(scene, result.s, names, mass_loads, num_named, mass_options, FLAGS_output,
                           &report, &error)) {
       return Fail("--optimize_mass: " + error);
