@@ -262,8 +262,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   if (!cli::ResolveLoadNames(scene, FLAGS_load, &names, &error)) return Fail(error);
   const size_t num_named = names.size();
-  for (int k = 0; k < FLAGS_num_held_out; ++k)
-    names.push_back("random:" + std::to_string(1001 + k));
+  // A held-out seed the named loads already list is not added twice: trained on, it is not
+  // held out, and the report keeps one entry per load.
+  for (int k = 0; k < FLAGS_num_held_out; ++k) {
+    const std::string name = "random:" + std::to_string(1001 + k);
+    if (std::find(names.begin(), names.begin() + num_named, name) == names.begin() + num_named)
+      names.push_back(name);
+  }
   Eigen::MatrixXd loads;
   if (!cli::BuildLoads(scene, names, scene.setup->load_integration(), &loads, &error))
     return Fail(error);

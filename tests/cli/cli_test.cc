@@ -532,6 +532,28 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
 
+// A named load that is also a held-out seed is trained on: it is reported once, not held out.
+TEST_F(CliTest, ALoadTrainedOnIsNeverReportedAsHeldOut) {
+  const RunResult r = RunProgram(
+      kOptimize, Cuboid() +
+                     " --load=down_ends,random:1002 --train_on_loads=true --num_forces=8 "
+                     "--num_probe_loads=0 --num_held_out=3 --max_iterations=2 --progress=false "
+                     "--end_pull_guards=none --report=" +
+                     Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json loads = nlohmann::json::parse(ReadFile(Path("r.json")))["loads"];
+  ASSERT_EQ(loads.size(), 4u);  // down_ends, random:1002, random:1001, random:1003
+  EXPECT_FALSE(loads["down_ends"]["held_out"].get<bool>());
+  EXPECT_FALSE(loads["random:1002"]["held_out"].get<bool>());
+  EXPECT_TRUE(loads["random:1001"]["held_out"].get<bool>());
+  EXPECT_TRUE(loads["random:1003"]["held_out"].get<bool>());
+  size_t lines = 0;
+  for (size_t at = r.output.find("\nrandom:1002 "); at != std::string::npos;
+       at = r.output.find("\nrandom:1002 ", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 1u) << r.output;
+}
+
 TEST_F(CliTest, EndPullGuardsAreOnByDefaultAndNoneTurnsThemOff) {
   const std::string quick =
       " --num_forces=8 --num_probe_loads=4 --num_held_out=0 "
