@@ -9,6 +9,11 @@
 //
 // on the boundary nodes x_i of the fundamental domain (METHOD.md section 8).
 //
+// Each load also reports the asymmetric part of its resultant on the free nodes (the net force
+// and moment that the mesh's nodal volumes make asymmetric, symmat/symmetry/load_resultant.h) and
+// l2_rel_balanced, the l2_rel of the answer once that part is taken out: what is left is the
+// mesh's and the material's, and what the difference shows no material can answer.
+//
 // --reference_mesh=FINE.msh solves the same scene (symmetry, fixed regions, material, loads) with
 // s = 1 on another mesh of the part, typically a finer, exactly symmetric one, and reports per
 // load how far the answer is from it (relative_error) and the floor of the measurement: the
@@ -29,7 +34,9 @@
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
 #include "symmat/io/read_mesh.h"
+#include "symmat/fem/dof_map.h"
 #include "symmat/scene/compare_with_reference.h"
+#include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_string(reference_mesh, "",
@@ -121,8 +128,15 @@ int main(int argc, char** argv) {
       !cli::BuildLoads(scene, names, scene.setup->load_integration(), &loads, &error)) {
     return Fail(error);
   }
-  std::vector<LoadEvaluation> evaluations;
+  std::vector<LoadEvaluation> evaluations, balanced_evaluations;
   if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, loads, &evaluations, &error))
+    return Fail(error);
+  // The forces that act: those on free nodes; then the same with a symmetric resultant.
+  const DofMap& dofs = scene.setup->dofs();
+  const Eigen::MatrixXd acting = ExpandRows(dofs, RestrictRows(dofs, loads));
+  Eigen::MatrixXd balanced = acting;
+  BalanceResultants(scene.mesh, *scene.group, &balanced);
+  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, balanced, &balanced_evaluations, &error))
     return Fail(error);
 
   std::printf("symmat_eval: %s: %d nodes, %d tets, %s, %d fixed nodes\n", scene.config.name.c_str(),
@@ -140,6 +154,16 @@ int main(int argc, char** argv) {
   for (size_t j = 0; j < names.size(); ++j) {
     cli::PrintEvaluation(names[j], evaluations[j]);
     report["loads"][names[j]] = cli::EvaluationToJson(evaluations[j]);
+    const ResultantAsymmetry resultant =
+        MeasureResultantAsymmetry(scene.mesh, *scene.group, acting.col(j));
+    const double l2_rel_balanced = balanced_evaluations[j].boundary.l2_rel;
+    std::printf(
+        "  %-14s resultant on the free nodes: asymmetric part %.2e of the force, %.2e of the "
+        "moment; l2_rel with it taken out %.4e\n",
+        "", resultant.force, resultant.moment, l2_rel_balanced);
+    report["loads"][names[j]]["resultant_force_asymmetry"] = resultant.force;
+    report["loads"][names[j]]["resultant_moment_asymmetry"] = resultant.moment;
+    report["loads"][names[j]]["l2_rel_balanced"] = l2_rel_balanced;
     if (comparisons.empty()) continue;
     const ReferenceComparison& c = comparisons[j];
     std::printf(

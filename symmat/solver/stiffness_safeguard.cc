@@ -17,6 +17,7 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
   result->step = 1;
   result->worst_ratio = 1;
   result->validation_loads.clear();
+  result->worse_at_optimum.clear();
   if (options.num_validation_loads <= 0) return true;
   if (options.steps < 1) {
     *error = "safeguard: steps must be at least 1";
@@ -40,12 +41,16 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
     if (!EvaluateLoads(setup, candidate, loads, &stepped, error)) return false;
     double worst = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < start.size(); ++j) {
+      double load_worst = std::numeric_limits<double>::infinity();
       for (auto measure : {&LoadEvaluation::boundary, &LoadEvaluation::all_boundary}) {
         const double before = (start[j].*measure).l2_rel, after = (stepped[j].*measure).l2_rel;
         // An exactly symmetric answer (a symmetric mesh) stays one, whatever its rounding.
         if (std::max(before, after) < kSymmetricL2Rel) continue;
-        worst = std::min(worst, before / after);
+        load_worst = std::min(load_worst, before / after);
       }
+      worst = std::min(worst, load_worst);
+      if (k == options.steps && load_worst < options.min_ratio)
+        result->worse_at_optimum.push_back(result->validation_loads[j]);
     }
     if (worst >= options.min_ratio) {
       result->step = t;

@@ -29,6 +29,8 @@ struct StiffnessSafeguardResult {
   double step = 1;  // the t kept
   std::vector<std::string> validation_loads;
   double worst_ratio = 1;  // of the validation loads at that t, over both measures
+  // The validation loads below min_ratio at t = 1 (the optimizer's s), in validation_loads' order.
+  std::vector<std::string> worse_at_optimum;
 };
 
 // Replaces *s by s(t) for the t kept. False with *error when a load cannot be built or solved.

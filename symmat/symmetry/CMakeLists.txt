@@ -5,6 +5,7 @@ target_sources(symmat PRIVATE
   asymmetry_operator.cc
   builtin_groups.cc
   fundamental_domain.cc
+  load_resultant.cc
   mesh_size_contrast.cc
   parse_symmetry.cc
   point_locator.cc

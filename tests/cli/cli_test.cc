@@ -182,6 +182,28 @@ TEST_F(CliTest, TheGoodBoxSceneRunsAndLeavesOnlyItsOutputs) {
       << r.output;
 }
 
+// Every load reports the asymmetric part of its resultant and the l2_rel without it. A downward
+// load has no force across the mirror plane (only its moment about the plane's normal can be
+// asymmetric); the outward pull on an asymmetric mesh has both.
+TEST_F(CliTest, TheEvaluationReportsEachLoadsResultantAsymmetry) {
+  const RunResult r = RunProgram(
+      kEval, Cuboid() + " --load=down_ends,outward --report=" + Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resultant on the free nodes: asymmetric part"), std::string::npos)
+      << r.output;
+  const nlohmann::json loads = nlohmann::json::parse(ReadFile(Path("r.json")))["loads"];
+  EXPECT_EQ(loads["down_ends"]["resultant_force_asymmetry"].get<double>(), 0.0);
+  EXPECT_GT(loads["down_ends"]["resultant_moment_asymmetry"].get<double>(), 0.0);
+  EXPECT_GT(loads["outward"]["resultant_force_asymmetry"].get<double>(), 0.0);
+  for (const char* name : {"down_ends", "outward"}) {
+    EXPECT_LT(loads[name]["resultant_force_asymmetry"].get<double>(), 0.1) << name;
+    EXPECT_LT(loads[name]["resultant_moment_asymmetry"].get<double>(), 0.1) << name;
+    const double balanced = loads[name]["l2_rel_balanced"].get<double>();
+    EXPECT_GT(balanced, 0.0) << name;
+    EXPECT_LT(balanced, 1.0) << name;
+  }
+}
+
 // --- Broken mesh files. ------------------------------------------------------------------------
 
 TEST_F(CliTest, AMalformedMeshIsRejectedNamingTheFileAndLine) {
@@ -529,6 +551,9 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   }
   std::sort(ratios.begin(), ratios.end());
   EXPECT_DOUBLE_EQ(report["summary"].at("median_compliance_ratio").get<double>(), ratios[2]);
+  for (const char* key : {"step", "validation_loads", "validation_worst_ratio", "retried",
+                          "first_step", "retry_guards"})
+    EXPECT_TRUE(report["safeguard"].contains(key)) << key;
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
 
@@ -583,7 +608,9 @@ TEST_F(CliTest, EndPullGuardsAreOnByDefaultAndNoneTurnsThemOff) {
   report = nlohmann::json::parse(ReadFile(Path("r.json")));
   EXPECT_EQ(report["guard_activation"], "always");
   EXPECT_FALSE(report["guards_activated"].get<bool>());
-  EXPECT_EQ(report["iterations"].get<int>(), 3);
+  // Three guarded iterations, and three more where the safeguard retried.
+  EXPECT_EQ(report["iterations"].get<int>(),
+            report["safeguard"]["retried"].get<bool>() ? 6 : 3);
 }
 
 // --- Determinism of the whole program. ----------------------------------------------------------

@@ -2,6 +2,7 @@ symmat_add_test(test_symmetry
   asymmetry_metrics_test.cc
   asymmetry_operator_test.cc
   fundamental_domain_test.cc
+  load_resultant_test.cc
   mesh_size_contrast_test.cc
   parse_symmetry_test.cc
   point_locator_test.cc
