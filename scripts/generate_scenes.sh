@@ -49,6 +49,7 @@ COMMITTED=(
   "star12_graded_6k   star12_graded    0.11"
   "plate_d2_5k        plate_d2         0.09"
   "flange6_5k         flange6          0.1"
+  "character_5k       character        0.07"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
