@@ -34,7 +34,6 @@
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
 #include "symmat/io/read_mesh.h"
-#include "symmat/fem/dof_map.h"
 #include "symmat/scene/compare_with_reference.h"
 #include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
@@ -131,12 +130,9 @@ int main(int argc, char** argv) {
   std::vector<LoadEvaluation> evaluations, balanced_evaluations;
   if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, loads, &evaluations, &error))
     return Fail(error);
-  // The forces that act: those on free nodes; then the same with a symmetric resultant.
-  const DofMap& dofs = scene.setup->dofs();
-  const Eigen::MatrixXd acting = ExpandRows(dofs, RestrictRows(dofs, loads));
-  Eigen::MatrixXd balanced = acting;
-  BalanceResultants(scene.mesh, *scene.group, &balanced);
-  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, balanced, &balanced_evaluations, &error))
+  const Eigen::MatrixXd acting = ActingLoads(*scene.setup, loads);
+  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, BalancedActingLoads(*scene.setup, loads),
+                     &balanced_evaluations, &error))
     return Fail(error);
 
   std::printf("symmat_eval: %s: %d nodes, %d tets, %s, %d fixed nodes\n", scene.config.name.c_str(),

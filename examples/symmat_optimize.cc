@@ -24,6 +24,7 @@
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
 #include "symmat/solver/optimize_stiffness.h"
+#include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
@@ -284,8 +285,13 @@ int main(int argc, char** argv) {
   std::printf("symmat_optimize: %s: %d nodes, %d tets, %s, %d fixed nodes, %d free dofs\n",
               scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(),
               scene.group->Name().c_str(), setup.num_fixed_nodes(), setup.dofs().num_free());
-  std::vector<LoadEvaluation> before, after;
-  if (!EvaluateLoads(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &before, &error))
+  // Each load also with the asymmetric part of its resultant taken out (load_resultant.h).
+  const Eigen::MatrixXd acting = ActingLoads(setup, loads);
+  const Eigen::MatrixXd balanced = BalancedActingLoads(setup, loads);
+  std::vector<LoadEvaluation> before, after, before_balanced, after_balanced;
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(scene.mesh.num_tets());
+  if (!EvaluateLoads(setup, ones, loads, &before, &error) ||
+      !EvaluateLoads(setup, ones, balanced, &before_balanced, &error))
     return Fail(error);
 
   StiffnessOptimizationResult result;
@@ -337,7 +343,9 @@ int main(int argc, char** argv) {
                 result.safeguard.worst_ratio,
                 result.safeguard.step < 1 ? ": a validation load had got more asymmetric" : "");
   }
-  if (!EvaluateLoads(setup, result.s, loads, &after, &error)) return Fail(error);
+  if (!EvaluateLoads(setup, result.s, loads, &after, &error) ||
+      !EvaluateLoads(setup, result.s, balanced, &after_balanced, &error))
+    return Fail(error);
 
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}};
   report["training_seconds"] = result.training_seconds;
@@ -377,7 +385,7 @@ int main(int argc, char** argv) {
   // boundary node of the mesh (any choice of Omega_1).
   // compliance_ratio: f^T u after / f^T u before, how much softer the part answers the load (the
   // scales only soften, s <= 1; symmat_eval --reference_mesh measures the error this makes).
-  std::vector<double> ratios, held_out_ratios, ratios_all, compliance_ratios;
+  std::vector<double> ratios, held_out_ratios, ratios_all, compliance_ratios, balanced_ratios;
   std::printf("%-14s %12s %12s %9s   %12s %12s %10s\n", "load", "l2_rel before", "l2_rel after",
               "ratio", "mean_rel bef", "mean_rel aft", "all-domain");
   for (size_t j = 0; j < names.size(); ++j) {
@@ -403,6 +411,15 @@ int main(int argc, char** argv) {
                                  {"l2_rel_reduction", ratio},
                                  {"l2_rel_all_reduction", ratio_all},
                                  {"compliance_ratio", compliance_ratio}};
+    const ResultantAsymmetry resultant =
+        MeasureResultantAsymmetry(scene.mesh, *scene.group, acting.col(j));
+    const double balanced_before = before_balanced[j].boundary.l2_rel;
+    const double balanced_after = after_balanced[j].boundary.l2_rel;
+    balanced_ratios.push_back(balanced_before / std::max(balanced_after, 1e-300));
+    report["loads"][names[j]]["resultant_force_asymmetry"] = resultant.force;
+    report["loads"][names[j]]["resultant_moment_asymmetry"] = resultant.moment;
+    report["loads"][names[j]]["l2_rel_balanced_before"] = balanced_before;
+    report["loads"][names[j]]["l2_rel_balanced_after"] = balanced_after;
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -418,14 +435,16 @@ int main(int argc, char** argv) {
                        {"worst_l2_rel_reduction", worst},
                        {"median_l2_rel_all_reduction", median(ratios_all)},
                        {"worst_l2_rel_all_reduction", worst_all},
-                       {"median_compliance_ratio", median(compliance_ratios)}};
+                       {"median_compliance_ratio", median(compliance_ratios)},
+                       {"median_l2_rel_balanced_reduction", median(balanced_ratios)}};
   std::printf(
       "median l2_rel reduction %.2fx (random held-out %.2fx), worst %.2fx; "
       "on every boundary node: median %.2fx, worst %.2fx\n"
+      "with each load's resultant made symmetric (l2_rel_balanced): median reduction %.2fx\n"
       "compliance f^T u: median %.3f times the unscaled mesh's (E times that restores the "
       "unscaled stiffness and leaves every relative asymmetry as it is)\n",
       median(ratios), median(held_out_ratios), worst, median(ratios_all), worst_all,
-      median(compliance_ratios));
+      median(balanced_ratios), median(compliance_ratios));
 
   if (!FLAGS_output.empty()) {
     if (!cli::WriteResultVtu(FLAGS_output, scene, result.s, nullptr, names, after, &error)) {

@@ -1,5 +1,8 @@
 #include "symmat/scene/evaluate_loads.h"
 
+#include "symmat/fem/dof_map.h"
+#include "symmat/symmetry/load_resultant.h"
+
 namespace symmat {
 
 bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
@@ -16,6 +19,16 @@ bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eig
     e.deviation = NodalDeviation(setup.node_operator(), e.displacement);
   }
   return true;
+}
+
+Eigen::MatrixXd ActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads) {
+  return ExpandRows(setup.dofs(), RestrictRows(setup.dofs(), loads));
+}
+
+Eigen::MatrixXd BalancedActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads) {
+  Eigen::MatrixXd balanced = ActingLoads(setup, loads);
+  BalanceResultants(setup.mesh(), setup.group(), &balanced);
+  return balanced;
 }
 
 }  // namespace symmat

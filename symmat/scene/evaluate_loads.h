@@ -25,6 +25,15 @@ struct LoadEvaluation {
 bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
                    std::vector<LoadEvaluation>* evaluations, std::string* error);
 
+// The forces of `loads` (3 #V by L) that act: those on free nodes (a fixed node's goes into its
+// support).
+Eigen::MatrixXd ActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads);
+
+// The acting forces with the asymmetric part of their resultant taken out (BalanceResultants in
+// load_resultant.h): evaluated, they show what is left of a load's asymmetry once the discrete
+// load's own is gone.
+Eigen::MatrixXd BalancedActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads);
+
 }  // namespace symmat
 
 #endif  // SYMMAT_SCENE_EVALUATE_LOADS_H_

@@ -548,9 +548,13 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
     const double ratio = load.at("compliance_ratio").get<double>();
     EXPECT_GE(ratio, 1 - 1e-12) << name;
     ratios.push_back(ratio);
+    for (const char* key : {"resultant_force_asymmetry", "resultant_moment_asymmetry",
+                            "l2_rel_balanced_before", "l2_rel_balanced_after"})
+      EXPECT_GE(load.at(key).get<double>(), 0.0) << name << " " << key;
   }
   std::sort(ratios.begin(), ratios.end());
   EXPECT_DOUBLE_EQ(report["summary"].at("median_compliance_ratio").get<double>(), ratios[2]);
+  EXPECT_GT(report["summary"].at("median_l2_rel_balanced_reduction").get<double>(), 0.0);
   for (const char* key : {"step", "validation_loads", "validation_worst_ratio", "retried",
                           "first_step", "retry_guards"})
     EXPECT_TRUE(report["safeguard"].contains(key)) << key;
