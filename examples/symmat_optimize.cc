@@ -102,9 +102,6 @@ DEFINE_string(mass_samples, "boundary",
 DEFINE_int32(validation_loads, 10,
              "Safeguard of the static step: validation loads random:501... and field:501..., this "
              "many of each; s steps back towards 1 until none of them gets worse (0: none).");
-DEFINE_bool(safeguard_retry, true,
-            "Safeguard of the static step: when it steps back, the validation loads that got "
-            "worse join the guard loads for one more run (lbfgsb), checked again the same way.");
 DEFINE_int32(safeguard_steps, 10,
              "Safeguard of the static step: the steps t = k / this that it tries.");
 DEFINE_double(validation_min_ratio, 1.0,
@@ -232,11 +229,13 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
-  if (FLAGS_validation_loads < 0) return *error = "--validation_loads must be non-negative", false;
+  if (FLAGS_validation_loads < 0 || FLAGS_validation_loads > 500)
+    return *error = "--validation_loads must be in 0..500 (their seeds 501... stay below the "
+                    "held-out 1001...)",
+           false;
   if (FLAGS_safeguard_steps < 1) return *error = "--safeguard_steps must be at least 1", false;
   options->safeguard.num_validation_loads = FLAGS_validation_loads;
   options->safeguard.steps = FLAGS_safeguard_steps;
-  options->safeguard_retry = FLAGS_safeguard_retry;
   options->safeguard.min_ratio = FLAGS_validation_min_ratio;
   // Mass-step flags, checked before the static step runs.
   if (FLAGS_mass_samples != "boundary" && FLAGS_mass_samples != "volume") {
@@ -328,20 +327,15 @@ int main(int argc, char** argv) {
     std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),
                 result.guard_ratios[j]);
   }
-  if (result.safeguard_retried) {
-    std::string names;
-    for (const std::string& name : result.safeguard_retry_guards)
-      names += (names.empty() ? "" : ", ") + name;
-    std::printf("safeguard: t = %.2f at first; retried with the validation loads that got worse "
-                "as guards (%s)\n",
-                result.safeguard_first_step, names.c_str());
-  }
   if (!result.safeguard.validation_loads.empty()) {
+    std::string worse;
+    for (const std::string& name : result.safeguard.worse_at_optimum)
+      worse += (worse.empty() ? "" : ", ") + name;
     std::printf("safeguard: s = 1 + t (s_opt - 1) with t = %.2f on %zu validation loads (worst "
-                "ratio %.3f)%s\n",
+                "ratio %.3f)%s%s\n",
                 result.safeguard.step, result.safeguard.validation_loads.size(),
                 result.safeguard.worst_ratio,
-                result.safeguard.step < 1 ? ": a validation load had got more asymmetric" : "");
+                worse.empty() ? "" : "; more asymmetric at the optimizer's s: ", worse.c_str());
   }
   if (!EvaluateLoads(setup, result.s, loads, &after, &error) ||
       !EvaluateLoads(setup, result.s, balanced, &after_balanced, &error))
@@ -365,9 +359,7 @@ int main(int argc, char** argv) {
   report["safeguard"] = {{"step", result.safeguard.step},
                          {"validation_loads", result.safeguard.validation_loads},
                          {"validation_worst_ratio", result.safeguard.worst_ratio},
-                         {"retried", result.safeguard_retried},
-                         {"first_step", result.safeguard_first_step},
-                         {"retry_guards", result.safeguard_retry_guards}};
+                         {"worse_at_optimum", result.safeguard.worse_at_optimum}};
   report["training"] = {
       {"num_forces", result.compression.num_before},
       {"compressed_forces", result.compression.num_after},

@@ -283,50 +283,6 @@ bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer
   return true;
 }
 
-// safeguard_retry, after the safeguard stepped back from `optimized`: a run on the objective
-// of `guarded`, whose guards now include the validation loads that got worse, from `optimized`,
-// or from s = 1 when the hinge makes `optimized` worse than s = 1 (as in ContinueWithGuards).
-bool RetryWithValidationGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer,
-                               const StiffnessOptimizationOptions& options,
-                               const Eigen::VectorXd& preconditioner,
-                               std::chrono::steady_clock::time_point opt_start,
-                               const Eigen::VectorXd& optimized,
-                               StiffnessOptimizationResult* result, std::string* error) {
-  const double seconds_left =
-      options.max_seconds > 0 ? options.max_seconds - SecondsSince(opt_start) : 0;
-  if (options.max_seconds > 0 && seconds_left <= 0) return true;
-  double value;
-  if (!guarded.Evaluate(optimized, &value, nullptr, error)) return false;
-  const bool restart =
-      value + options.weight_reg * regularizer.Value(optimized) > result->summary.initial_objective;
-  result->s = restart ? Eigen::VectorXd::Ones(optimized.size()) : optimized;
-  if (options.progress) {
-    std::fprintf(stderr, "  safeguard: %zu validation loads got more asymmetric; they join the "
-                 "guards, from %s\n", result->safeguard.worse_at_optimum.size(),
-                 restart ? "s = 1" : "the optimizer's result");
-  }
-  result->safeguard_retried = true;
-  AppendRun(RunLbfgsb(guarded, regularizer, options, preconditioner, opt_start,
-                      result->summary.iterations, seconds_left, &result->s),
-            &result->summary);
-  return true;
-}
-
-// Appends the validation loads `names` to the guard loads (free dofs by guards) and their names.
-bool AppendValidationGuards(const StaticSetup& setup, const std::vector<std::string>& names,
-                            Eigen::MatrixXd* guards, std::vector<std::string>* guard_names,
-                            std::string* error) {
-  Eigen::MatrixXd forces;
-  if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), setup.load_integration(), &forces, error))
-    return false;
-  const Eigen::Index old_cols = guards->cols();
-  guards->conservativeResize(setup.dofs().num_free(), old_cols + forces.cols());
-  guards->rightCols(forces.cols()) = RestrictRows(setup.dofs(), forces);
-  guard_names->insert(guard_names->end(), names.begin(), names.end());
-  return true;
-}
-
 }  // namespace
 
 bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOptions& options,
@@ -419,10 +375,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   const int num_tets = setup.mesh().num_tets();
   result->s = Eigen::VectorXd::Ones(num_tets);
 
-  Eigen::VectorXd preconditioner;
   if (options.solver == StiffnessSolver::kTrustRegion) {
     if (!RunTrustRegion(energy.get(), regularizer, options, result, error)) return false;
   } else {
+    Eigen::VectorXd preconditioner;
     if (options.precondition) {
       Eigen::VectorXd diagonal;
       if (!energy->GaussNewtonDiagonal(result->s, options.preconditioner_probes, 1, &diagonal,
@@ -462,30 +418,10 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   if (options.safeguard.num_validation_loads > 0) {
     energy.reset();
     const auto safeguard_start = std::chrono::steady_clock::now();
-    const Eigen::VectorXd optimized = result->s;
     if (!ApplyStiffnessSafeguard(setup, options.safeguard, &result->s, &result->safeguard, error))
       return false;
-    result->safeguard_first_step = result->safeguard.step;
-    if (options.safeguard_retry && options.solver == StiffnessSolver::kLbfgsb &&
-        options.guard_weight > 0 && result->safeguard.step < 1 &&
-        !result->safeguard.worse_at_optimum.empty()) {
-      result->safeguard_retry_guards = result->safeguard.worse_at_optimum;
-      if (!AppendValidationGuards(setup, result->safeguard_retry_guards, &guards,
-                                  &result->guard_names, error))
-        return false;
-      energy = make_energy(true);
-      if (!energy->Initialize(error)) return false;
-      if (!RetryWithValidationGuards(*energy, regularizer, options, preconditioner, opt_start,
-                                     optimized, result, error))
-        return false;
-      energy.reset();
-      if (result->safeguard_retried &&
-          !ApplyStiffnessSafeguard(setup, options.safeguard, &result->s, &result->safeguard,
-                                   error))
-        return false;
-    }
     result->optimization_seconds += SecondsSince(safeguard_start);
-    if (result->safeguard.step < 1 || result->safeguard_retried) {
+    if (result->safeguard.step < 1) {
       energy = make_energy(guards.cols() > 0);
       if (!energy->Initialize(error)) return false;
       record_final_values();

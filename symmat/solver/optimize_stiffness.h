@@ -97,11 +97,6 @@ struct StiffnessOptimizationOptions {
   // After the runs: s stepped back towards 1 until no validation load is more asymmetric than at
   // s = 1 (stiffness_safeguard.h); num_validation_loads = 0 turns it off.
   StiffnessSafeguardOptions safeguard;
-  // When the safeguard steps back (t < 1): the validation loads that the optimizer's s made more
-  // asymmetric join the guard loads, a guarded run continues from that s (or from 1, as the
-  // guards' second run does), and the safeguard checks its result on the same validation loads.
-  // L-BFGS-B only; it leaves every run with t = 1 as it is.
-  bool safeguard_retry = true;
   // Print progress lines to stderr (every iteration up to 10, then every 10th).
   bool progress = true;
   // Trust region: refuse residual forms with a Jacobian larger than this.
@@ -134,11 +129,6 @@ struct StiffnessOptimizationResult {
   int guard_activation_iteration = 0;
   bool guards_restarted = false;
   StiffnessSafeguardResult safeguard;  // s is the safeguarded scales
-  // safeguard_retry: whether the retry ran, the t the safeguard kept before it, and the
-  // validation loads it added to guard_names.
-  bool safeguard_retried = false;
-  double safeguard_first_step = 1;
-  std::vector<std::string> safeguard_retry_guards;
 };
 
 // Returns false (with *error) only when nothing usable was produced (bad options, training

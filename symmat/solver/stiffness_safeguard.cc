@@ -23,6 +23,11 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
     *error = "safeguard: steps must be at least 1";
     return false;
   }
+  if (options.num_validation_loads > 500) {
+    *error = "safeguard: at most 500 validation loads of each kind (their seeds 501... stay below "
+             "the held-out 1001...)";
+    return false;
+  }
   for (const char* kind : {"random:", "field:"})
     for (int k = 0; k < options.num_validation_loads; ++k)
       result->validation_loads.push_back(kind + std::to_string(501 + k));

@@ -20,7 +20,7 @@
 namespace symmat {
 
 struct StiffnessSafeguardOptions {
-  int num_validation_loads = 10;  // of each kind; 0: no safeguard
+  int num_validation_loads = 10;  // of each kind, at most 500; 0: no safeguard
   int steps = 10;
   double min_ratio = 1.0;  // the least accepted l2_rel(s = 1) / l2_rel(s(t)) of a validation load
 };

@@ -363,6 +363,7 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --mass_safeguard_steps=0" + kQuick,
                 {"--mass_safeguard_steps"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_weight=-1" + kQuick, {"--guard_weight"});
+  ExpectFailure(kOptimize, Cuboid() + " --validation_loads=501" + kQuick, {"--validation_loads"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=outward --solver=trust_region" + kQuick,
                 {"guard loads need the L-BFGS-B solver"});
@@ -555,8 +556,7 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   std::sort(ratios.begin(), ratios.end());
   EXPECT_DOUBLE_EQ(report["summary"].at("median_compliance_ratio").get<double>(), ratios[2]);
   EXPECT_GT(report["summary"].at("median_l2_rel_balanced_reduction").get<double>(), 0.0);
-  for (const char* key : {"step", "validation_loads", "validation_worst_ratio", "retried",
-                          "first_step", "retry_guards"})
+  for (const char* key : {"step", "validation_loads", "validation_worst_ratio", "worse_at_optimum"})
     EXPECT_TRUE(report["safeguard"].contains(key)) << key;
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
 }
@@ -612,9 +612,7 @@ TEST_F(CliTest, EndPullGuardsAreOnByDefaultAndNoneTurnsThemOff) {
   report = nlohmann::json::parse(ReadFile(Path("r.json")));
   EXPECT_EQ(report["guard_activation"], "always");
   EXPECT_FALSE(report["guards_activated"].get<bool>());
-  // Three guarded iterations, and three more where the safeguard retried.
-  EXPECT_EQ(report["iterations"].get<int>(),
-            report["safeguard"]["retried"].get<bool>() ? 6 : 3);
+  EXPECT_EQ(report["iterations"].get<int>(), 3);
 }
 
 // --- Determinism of the whole program. ----------------------------------------------------------

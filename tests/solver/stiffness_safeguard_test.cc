@@ -117,7 +117,7 @@ TEST(StiffnessSafeguard, KeepsScalesThatLeaveASymmetricMeshSymmetric) {
   EXPECT_EQ(s, symmetric_s);
 }
 
-TEST(StiffnessSafeguard, IsOffWithoutValidationLoadsAndRejectsZeroSteps) {
+TEST(StiffnessSafeguard, IsOffWithoutValidationLoadsAndRejectsZeroStepsOrTooManyLoads) {
   const SceneSetup scene("cuboid_1k.json");
   ASSERT_TRUE(scene.setup);
   Eigen::VectorXd s = Eigen::VectorXd::Constant(scene.mesh.num_tets(), 0.5);
@@ -133,12 +133,16 @@ TEST(StiffnessSafeguard, IsOffWithoutValidationLoadsAndRejectsZeroSteps) {
   options.steps = 0;
   EXPECT_FALSE(ApplyStiffnessSafeguard(*scene.setup, options, &s, &result, &error));
   EXPECT_NE(error.find("steps must be at least 1"), std::string::npos) << error;
+  options.steps = 10;
+  options.num_validation_loads = 501;  // random:1001 would be a held-out load
+  EXPECT_FALSE(ApplyStiffnessSafeguard(*scene.setup, options, &s, &result, &error));
+  EXPECT_NE(error.find("at most 500 validation loads"), std::string::npos) << error;
 }
 
 TEST(StiffnessSafeguard, KeepsTheTenfoldGradedCuboidsUnseenLoadsFromGettingWorse) {
   // scenes/cuboid_graded10_4k: 93 tets, one through the section, on the coarse half. Unguarded,
   // the optimizer makes loads it never saw more asymmetric there (BUILD_NOTES.md, "The hard
-  // case"); with the safeguard none of the held-out ones gets worse, with or without its retry.
+  // case"); with the safeguard none of the held-out ones gets worse.
   const SceneSetup scene("cuboid_graded10_4k.json");
   ASSERT_TRUE(scene.setup);
   StiffnessOptimizationOptions options;
@@ -152,46 +156,11 @@ TEST(StiffnessSafeguard, KeepsTheTenfoldGradedCuboidsUnseenLoadsFromGettingWorse
   ASSERT_TRUE(OptimizeStiffness(*scene.setup, options, &result, &error)) << error;
   EXPECT_LT(WorstRatio(*scene.setup, held_out, result.s), 1.0);  // without it, worse
   options.safeguard = StiffnessSafeguardOptions();
-  options.safeguard_retry = false;
-  StiffnessOptimizationResult first;
-  ASSERT_TRUE(OptimizeStiffness(*scene.setup, options, &first, &error)) << error;
-  EXPECT_LT(first.safeguard.step, 1.0);
-  EXPECT_FALSE(first.safeguard_retried);
-  EXPECT_GE(WorstRatio(*scene.setup, held_out, first.s), 1.0);
-  ASSERT_FALSE(first.safeguard.worse_at_optimum.empty());
-
-  // The retry (the default): the validation loads that got worse are guarded in one more run.
-  options.safeguard_retry = true;
-  StiffnessOptimizationResult retried;
-  ASSERT_TRUE(OptimizeStiffness(*scene.setup, options, &retried, &error)) << error;
-  EXPECT_TRUE(retried.safeguard_retried);
-  EXPECT_EQ(retried.safeguard_first_step, first.safeguard.step);
-  EXPECT_EQ(retried.safeguard_retry_guards, first.safeguard.worse_at_optimum);
-  EXPECT_EQ(retried.guard_names, retried.safeguard_retry_guards);
-  EXPECT_EQ(retried.guard_ratios.size(),
-            static_cast<Eigen::Index>(retried.safeguard_retry_guards.size()));
-  EXPECT_GT(retried.summary.iterations, first.summary.iterations);
-  // Its result passes the safeguard's rule on every validation load, the guarded ones included.
-  if (retried.safeguard.step > 0)
-    EXPECT_GE(WorstRatio(*scene.setup, retried.safeguard.validation_loads, retried.s), 1.0);
-  else
-    EXPECT_EQ(retried.s, Eigen::VectorXd::Ones(retried.s.size()));
-  EXPECT_GE(WorstRatio(*scene.setup, held_out, retried.s), 1.0);
-}
-
-TEST(StiffnessSafeguard, DoesNotRetryARunItKeepsWhole) {
-  const SceneSetup scene("cuboid_1k.json");
-  ASSERT_TRUE(scene.setup);
-  StiffnessOptimizationOptions options;
-  options.max_iterations = 10;
-  options.progress = false;
-  StiffnessOptimizationResult result;
-  std::string error;
   ASSERT_TRUE(OptimizeStiffness(*scene.setup, options, &result, &error)) << error;
-  EXPECT_EQ(result.safeguard.step, 1.0);
-  EXPECT_FALSE(result.safeguard_retried);
-  EXPECT_TRUE(result.safeguard.worse_at_optimum.empty());
-  EXPECT_TRUE(result.safeguard_retry_guards.empty());
+  EXPECT_LT(result.safeguard.step, 1.0);
+  EXPECT_GE(WorstRatio(*scene.setup, held_out, result.s), 1.0);
+  // It names the validation loads that got worse at the optimizer's s.
+  EXPECT_FALSE(result.safeguard.worse_at_optimum.empty());
 }
 
 }  // namespace
