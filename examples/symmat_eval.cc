@@ -128,11 +128,8 @@ int main(int argc, char** argv) {
     return Fail(error);
   }
   std::vector<LoadEvaluation> evaluations, balanced_evaluations;
-  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, loads, &evaluations, &error))
-    return Fail(error);
-  const Eigen::MatrixXd acting = ActingLoads(*scene.setup, loads);
-  if (!EvaluateLoads(*scene.setup, scene.stiffness_scale, BalancedActingLoads(*scene.setup, loads),
-                     &balanced_evaluations, &error))
+  if (!EvaluateLoadsAndBalanced(*scene.setup, scene.stiffness_scale, loads, &evaluations,
+                                &balanced_evaluations, &error))
     return Fail(error);
 
   std::printf("symmat_eval: %s: %d nodes, %d tets, %s, %d fixed nodes\n", scene.config.name.c_str(),
@@ -151,7 +148,8 @@ int main(int argc, char** argv) {
     cli::PrintEvaluation(names[j], evaluations[j]);
     report["loads"][names[j]] = cli::EvaluationToJson(evaluations[j]);
     const ResultantAsymmetry resultant =
-        MeasureResultantAsymmetry(scene.mesh, *scene.group, acting.col(j));
+        MeasureResultantAsymmetry(scene.mesh, *scene.group,
+                                  ActingLoads(*scene.setup, loads.col(j)));
     const double l2_rel_balanced = balanced_evaluations[j].boundary.l2_rel;
     std::printf(
         "  %-14s resultant on the free nodes: asymmetric part %.2e of the force, %.2e of the "

@@ -285,12 +285,9 @@ int main(int argc, char** argv) {
               scene.config.name.c_str(), scene.mesh.num_nodes(), scene.mesh.num_tets(),
               scene.group->Name().c_str(), setup.num_fixed_nodes(), setup.dofs().num_free());
   // Each load also with the asymmetric part of its resultant taken out (load_resultant.h).
-  const Eigen::MatrixXd acting = ActingLoads(setup, loads);
-  const Eigen::MatrixXd balanced = BalancedActingLoads(setup, loads);
   std::vector<LoadEvaluation> before, after, before_balanced, after_balanced;
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(scene.mesh.num_tets());
-  if (!EvaluateLoads(setup, ones, loads, &before, &error) ||
-      !EvaluateLoads(setup, ones, balanced, &before_balanced, &error))
+  if (!EvaluateLoadsAndBalanced(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads,
+                                &before, &before_balanced, &error))
     return Fail(error);
 
   StiffnessOptimizationResult result;
@@ -337,8 +334,7 @@ int main(int argc, char** argv) {
                 result.safeguard.worst_ratio,
                 worse.empty() ? "" : "; more asymmetric at the optimizer's s: ", worse.c_str());
   }
-  if (!EvaluateLoads(setup, result.s, loads, &after, &error) ||
-      !EvaluateLoads(setup, result.s, balanced, &after_balanced, &error))
+  if (!EvaluateLoadsAndBalanced(setup, result.s, loads, &after, &after_balanced, &error))
     return Fail(error);
 
   nlohmann::json report = {{"scene", cli::SceneToJson(scene)}};
@@ -404,7 +400,7 @@ int main(int argc, char** argv) {
                                  {"l2_rel_all_reduction", ratio_all},
                                  {"compliance_ratio", compliance_ratio}};
     const ResultantAsymmetry resultant =
-        MeasureResultantAsymmetry(scene.mesh, *scene.group, acting.col(j));
+        MeasureResultantAsymmetry(scene.mesh, *scene.group, ActingLoads(setup, loads.col(j)));
     const double balanced_before = before_balanced[j].boundary.l2_rel;
     const double balanced_after = after_balanced[j].boundary.l2_rel;
     balanced_ratios.push_back(balanced_before / std::max(balanced_after, 1e-300));

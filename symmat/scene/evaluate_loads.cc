@@ -31,4 +31,17 @@ Eigen::MatrixXd BalancedActingLoads(const StaticSetup& setup, const Eigen::Matri
   return balanced;
 }
 
+bool EvaluateLoadsAndBalanced(const StaticSetup& setup, const Eigen::VectorXd& s,
+                              const Eigen::MatrixXd& loads,
+                              std::vector<LoadEvaluation>* evaluations,
+                              std::vector<LoadEvaluation>* balanced, std::string* error) {
+  Eigen::MatrixXd both(loads.rows(), 2 * loads.cols());
+  both << loads, BalancedActingLoads(setup, loads);
+  std::vector<LoadEvaluation> all;
+  if (!EvaluateLoads(setup, s, both, &all, error)) return false;
+  evaluations->assign(all.begin(), all.begin() + loads.cols());
+  balanced->assign(all.begin() + loads.cols(), all.end());
+  return true;
+}
+
 }  // namespace symmat

@@ -34,6 +34,13 @@ Eigen::MatrixXd ActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loa
 // load's own is gone.
 Eigen::MatrixXd BalancedActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads);
 
+// EvaluateLoads for `loads` and, in the same factorization and block solve, for their
+// BalancedActingLoads.
+bool EvaluateLoadsAndBalanced(const StaticSetup& setup, const Eigen::VectorXd& s,
+                              const Eigen::MatrixXd& loads,
+                              std::vector<LoadEvaluation>* evaluations,
+                              std::vector<LoadEvaluation>* balanced, std::string* error);
+
 }  // namespace symmat
 
 #endif  // SYMMAT_SCENE_EVALUATE_LOADS_H_

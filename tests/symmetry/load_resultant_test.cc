@@ -37,9 +37,9 @@ TEST(ResultantAsymmetry, IsAllOfAForceAlongTheMirrorNormalAndNoneOfOneInItsPlane
   const CyclicRotation c4({0, 0, 0}, {0, 0, 1}, 4);
   EXPECT_NEAR(MeasureResultantAsymmetry(mesh, c4, Uniform(mesh, {0, 1, 0})).force, 1, 1e-12);
   EXPECT_NEAR(MeasureResultantAsymmetry(mesh, c4, Uniform(mesh, {0, 0, 1})).force, 0, 1e-12);
-  EXPECT_EQ(MeasureResultantAsymmetry(mesh, mirror, Eigen::VectorXd::Zero(3 * mesh.num_nodes()))
-                .force,
-            0);
+  EXPECT_EQ(
+      MeasureResultantAsymmetry(mesh, mirror, Eigen::VectorXd::Zero(3 * mesh.num_nodes())).force,
+      0);
 }
 
 TEST(ResultantAsymmetry, IsRoundingOnlyForASymmetricLoadOnASymmetricMesh) {

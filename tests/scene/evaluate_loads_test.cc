@@ -1,0 +1,60 @@
+#include "symmat/scene/evaluate_loads.h"
+
+#include <gtest/gtest.h>
+
+#include "symmat/fem/fixed_regions.h"
+#include "symmat/symmetry/builtin_groups.h"
+#include "symmat/symmetry/load_resultant.h"
+#include "symmat/symmetry/symmetric_loads.h"
+#include "tests/symmetry/symmetric_meshes.h"
+
+namespace symmat {
+namespace {
+
+TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneSolve) {
+  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
+  const Reflection mirror(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  std::vector<FixedRegion> regions;
+  std::string error;
+  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
+  const auto setup =
+      StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
+  ASSERT_TRUE(setup) << error;
+  Eigen::MatrixXd loads;
+  ASSERT_TRUE(DiscretizeNamedLoads({"outward", "random:3"}, mesh, mirror, setup->nodal_volumes(),
+                                   setup->boundary_areas(), setup->load_integration(), &loads,
+                                   &error))
+      << error;
+  const Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(mesh.num_tets(), 0.2, 1.0);
+
+  // The acting forces: none on a fixed node, the others as they were.
+  const Eigen::MatrixXd acting = ActingLoads(*setup, loads);
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    const double expected = setup->node_is_fixed()[n] ? 0.0 : loads.row(3 * n).norm();
+    EXPECT_EQ(acting.row(3 * n).norm(), expected) << n;
+  }
+  const Eigen::MatrixXd balanced = BalancedActingLoads(*setup, loads);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_GT(MeasureResultantAsymmetry(mesh, mirror, acting.col(j)).force, 1e-6) << j;
+    EXPECT_LT(MeasureResultantAsymmetry(mesh, mirror, balanced.col(j)).force, 1e-12) << j;
+  }
+
+  std::vector<LoadEvaluation> plain, of_balanced, together, together_balanced;
+  ASSERT_TRUE(EvaluateLoads(*setup, s, loads, &plain, &error)) << error;
+  ASSERT_TRUE(EvaluateLoads(*setup, s, balanced, &of_balanced, &error)) << error;
+  ASSERT_TRUE(
+      EvaluateLoadsAndBalanced(*setup, s, loads, &together, &together_balanced, &error))
+      << error;
+  ASSERT_EQ(together.size(), 2u);
+  ASSERT_EQ(together_balanced.size(), 2u);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_NEAR(together[j].boundary.l2_rel, plain[j].boundary.l2_rel,
+                1e-12 * plain[j].boundary.l2_rel);
+    EXPECT_NEAR(together_balanced[j].boundary.l2_rel, of_balanced[j].boundary.l2_rel,
+                1e-12 * of_balanced[j].boundary.l2_rel);
+    EXPECT_NE(together_balanced[j].boundary.l2_rel, together[j].boundary.l2_rel);
+  }
+}
+
+}  // namespace
+}  // namespace symmat
