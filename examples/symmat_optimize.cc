@@ -76,6 +76,10 @@ DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (A
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
               "train_on_loads), true, false.");
+DEFINE_string(known_load_weights, "response",
+              "Weights of the named loads trained on (--train_on_loads). Options are: response "
+              "(1 / |u_i(1)|^2: each counts by its squared relative asymmetry, as the probes), "
+              "asymmetry (1 / A_i(1): each counts by its own reduction).");
 DEFINE_int32(num_held_out, 20,
              "Random smooth symmetric loads (seeds 1001...) for the held-out report.");
 DEFINE_bool(progress, true, "Print one line per iteration.");
@@ -228,6 +232,12 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
       FLAGS_train_on_loads != "false") {
     return *error = "--train_on_loads: expected scene, true or false", false;
   }
+  if (FLAGS_known_load_weights != "response" && FLAGS_known_load_weights != "asymmetry") {
+    return *error = "--known_load_weights: expected response or asymmetry, got '" +
+                    FLAGS_known_load_weights + "'",
+           false;
+  }
+  options->known_weights_by_asymmetry = FLAGS_known_load_weights == "asymmetry";
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
   if (FLAGS_validation_loads < 0 || FLAGS_validation_loads > 500)
     return *error = "--validation_loads must be in 0..500 (their seeds 501... stay below the "

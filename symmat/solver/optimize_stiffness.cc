@@ -159,8 +159,9 @@ const AsymmetryOperator& TrainingOperator(const StaticSetup& setup, TrainingSamp
 struct TrainingGroup {
   std::string name;
   Eigen::MatrixXd F;        // free dofs by forces
-  Eigen::VectorXd weights;  // relative weights within the group; empty: 1 / |u_i(1)|^2
+  Eigen::VectorXd weights;  // relative weights within the group; empty: as by_asymmetry says
   double share;             // the group's share of F(1)
+  bool by_asymmetry = false;  // empty weights: 1 / A_i(1) if true, else 1 / |u_i(1)|^2
 };
 
 // Stacks the groups into one training set whose weights give each group its share of F(1).
@@ -184,9 +185,12 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
   column = 0;
   for (const TrainingGroup& g : groups) {
     const int n = static_cast<int>(g.F.cols());
-    Eigen::VectorXd w = g.weights.size() == n
-                            ? g.weights
-                            : Eigen::VectorXd(magnitude.segment(column, n).cwiseInverse());
+    Eigen::VectorXd w = g.weights;
+    if (w.size() != n) {
+      // A force with no asymmetry at s = 1 has nothing to reduce: weight 0 when by asymmetry.
+      const Eigen::VectorXd scale = (g.by_asymmetry ? asymmetry : magnitude).segment(column, n);
+      w = (scale.array() > 0).select(scale.cwiseInverse(), 0.0);
+    }
     const double group_asymmetry = asymmetry.segment(column, n).dot(w);
     if (!(group_asymmetry > 0)) {
       *error = "the " + g.name + " training forces give no asymmetry at s = 1";
@@ -337,7 +341,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   }
   if (options.known_loads.cols() > 0) {
     groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(),
-                      options.known_share});
+                      options.known_share, options.known_weights_by_asymmetry});
   }
   Eigen::MatrixXd responses;
   if (!CombineTrainingGroups(setup, op, groups, &result->training, &responses, error)) return false;

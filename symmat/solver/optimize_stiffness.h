@@ -91,9 +91,13 @@ struct StiffnessOptimizationOptions {
   // F(1) (CompressTrainingForces); 0 keeps all (an exact rotation of the set).
   double force_compression = 1e-6;
   // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4),
-  // weighted like the probe loads, with their group's share known_share.
+  // with their group's share known_share. Within the group each is weighted like the probe
+  // loads, by 1 / |u_i(1)|^2 (it counts by its squared relative asymmetry), or, with
+  // known_weights_by_asymmetry, by 1 / A_i(1) (each counts by its own reduction A_i(s) / A_i(1),
+  // however asymmetric it starts).
   Eigen::MatrixXd known_loads;
   double known_share = 1.0;
+  bool known_weights_by_asymmetry = false;
   // After the runs: s stepped back towards 1 until no validation load is more asymmetric than at
   // s = 1 (stiffness_safeguard.h); num_validation_loads = 0 turns it off.
   StiffnessSafeguardOptions safeguard;

@@ -364,6 +364,8 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
                 {"--mass_safeguard_steps"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_weight=-1" + kQuick, {"--guard_weight"});
   ExpectFailure(kOptimize, Cuboid() + " --validation_loads=501" + kQuick, {"--validation_loads"});
+  ExpectFailure(kOptimize, Cuboid() + " --known_load_weights=equal" + kQuick,
+                {"--known_load_weights", "equal"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=bogus" + kQuick, {"guard loads", "bogus"});
   ExpectFailure(kOptimize, Cuboid() + " --guard_loads=outward --solver=trust_region" + kQuick,
                 {"guard loads need the L-BFGS-B solver"});

@@ -338,6 +338,48 @@ TEST(OptimizeStiffness, IntegratesTheProbeLoadsAsAsked) {
   EXPECT_TRUE(result.training.F.rightCols(5).isApprox(RestrictRows(c.setup->dofs(), bumps), 1e-14));
 }
 
+// Known loads weighted by 1 / |u_i(1)|^2 count by their squared relative asymmetry; weighted by
+// 1 / A_i(1) each counts alike, A_i(1) w_i the same for all, however asymmetric it starts.
+TEST(OptimizeStiffness, WeightsKnownLoadsByTheirResponseOrByTheirOwnAsymmetry) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  std::string error;
+  Eigen::MatrixXd known;
+  ASSERT_TRUE(DiscretizeNamedLoads({"outward", "random:3", "down_ends"}, c.mesh, *c.group,
+                                   c.setup->nodal_volumes(), c.setup->boundary_areas(),
+                                   c.setup->load_integration(), &known, &error))
+      << error;
+  std::vector<LoadEvaluation> at_one;  // the training operator is the volume one by default
+  ASSERT_TRUE(EvaluateLoads(*c.setup, Eigen::VectorXd::Ones(c.mesh.num_tets()), known, &at_one,
+                            &error));
+  StiffnessOptimizationOptions options = FastOptions(1);
+  options.num_probe_loads = 0;
+  options.force_compression = 0;  // keep the training forces as they are
+  options.known_loads = known;
+  StiffnessOptimizationResult by_response, by_asymmetry;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &by_response, &error)) << error;
+  options.known_weights_by_asymmetry = true;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &by_asymmetry, &error)) << error;
+  const Eigen::VectorXd w_response = by_response.training.weights.tail(3);
+  const Eigen::VectorXd w_asymmetry = by_asymmetry.training.weights.tail(3);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(w_response[j] * at_one[j].volume.magnitude,
+                w_response[0] * at_one[0].volume.magnitude,
+                1e-9 * w_response[0] * at_one[0].volume.magnitude)
+        << j;
+    EXPECT_NEAR(w_asymmetry[j] * at_one[j].volume.asymmetry,
+                w_asymmetry[0] * at_one[0].volume.asymmetry,
+                1e-9 * w_asymmetry[0] * at_one[0].volume.asymmetry)
+        << j;
+  }
+  // The loads start unequally asymmetric, so the two weightings differ.
+  EXPECT_GT(std::abs(std::log(w_asymmetry[1] / w_asymmetry[0]) -
+                     std::log(w_response[1] / w_response[0])),
+            0.1);
+  // The modes keep their weights either way.
+  EXPECT_EQ(by_response.training.weights.head(10), by_asymmetry.training.weights.head(10));
+}
+
 TEST(OptimizeStiffness, IsDeterministic) {
   const Cuboid c;
   ASSERT_TRUE(c.setup);
