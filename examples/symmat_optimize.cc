@@ -105,7 +105,8 @@ DEFINE_string(mass_samples, "boundary",
               "the fundamental domain, as the reports), volume (all its nodes).");
 DEFINE_int32(validation_loads, 10,
              "Safeguard of the static step: validation loads random:501... and field:501..., this "
-             "many of each; s steps back towards 1 until none of them gets worse (0: none).");
+             "many of each (at most 500); s steps back towards 1 until none of them gets worse "
+             "(0: none).");
 DEFINE_int32(safeguard_steps, 10,
              "Safeguard of the static step: the steps t = k / this that it tries.");
 DEFINE_double(validation_min_ratio, 1.0,
