@@ -35,7 +35,6 @@
 #include "examples/cli/scene_flags.h"
 #include "symmat/io/read_mesh.h"
 #include "symmat/scene/compare_with_reference.h"
-#include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_string(reference_mesh, "",
@@ -144,12 +143,11 @@ int main(int argc, char** argv) {
       return Fail(error);
     report["reference_mesh"] = FLAGS_reference_mesh;
   }
+  const std::vector<ResultantAsymmetry> resultants = MeasureActingResultants(*scene.setup, loads);
   for (size_t j = 0; j < names.size(); ++j) {
     cli::PrintEvaluation(names[j], evaluations[j]);
     report["loads"][names[j]] = cli::EvaluationToJson(evaluations[j]);
-    const ResultantAsymmetry resultant =
-        MeasureResultantAsymmetry(scene.mesh, *scene.group,
-                                  ActingLoads(*scene.setup, loads.col(j)));
+    const ResultantAsymmetry& resultant = resultants[j];
     const double l2_rel_balanced = balanced_evaluations[j].boundary.l2_rel;
     std::printf(
         "  %-14s resultant on the free nodes: asymmetric part %.2e of the force, %.2e of the "

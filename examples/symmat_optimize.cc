@@ -24,7 +24,6 @@
 #include "examples/cli/report.h"
 #include "examples/cli/scene_flags.h"
 #include "symmat/solver/optimize_stiffness.h"
-#include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 DEFINE_int32(num_forces, 40, "Number of training forces (lowest symmetric modes).");
@@ -53,6 +52,10 @@ DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to t
 DEFINE_string(probe_integration, "nodal",
               "How the probe bumps become nodal forces: nodal (lumped) or consistent (the "
               "Galerkin load; --load_integration names the other loads').");
+DEFINE_bool(balance_probes, false,
+            "Take the asymmetric part of each probe's net force and moment out before training: "
+            "the material then answers the mesh's asymmetry, not the lumping of the bumps "
+            "(for smooth loads on a part held by a slender support; BUILD_NOTES.md).");
 DEFINE_string(end_pull_guards, "default",
               "Guard loads outward:P, radial pulls on the outer P percent of the distance from "
               "the plane or axis, comma-separated P (lbfgsb; pulls on fixed ends are skipped); "
@@ -159,6 +162,7 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
         "--probe_integration: expected consistent or nodal, got '" + FLAGS_probe_integration + "'";
     return false;
   }
+  options->balance_probes = FLAGS_balance_probes;
   options->guard_weight = FLAGS_guard_weight;
   if (!(FLAGS_guard_weight >= 0)) return *error = "--guard_weight must be non-negative", false;
   if (FLAGS_guard_activation == "always") {
@@ -373,6 +377,8 @@ int main(int argc, char** argv) {
       {"compression_kept_share", result.compression.kept_share},
       {"samples", FLAGS_samples},
       {"force_model", FLAGS_force_model},
+      {"probe_integration", FLAGS_probe_integration},
+      {"balance_probes", FLAGS_balance_probes},
       {"train_on_loads", train_on_loads},
       {"kernel_residual", result.training.max_kernel_residual},
       {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),
@@ -385,6 +391,7 @@ int main(int argc, char** argv) {
   // compliance_ratio: f^T u after / f^T u before, how much softer the part answers the load (the
   // scales only soften, s <= 1; symmat_eval --reference_mesh measures the error this makes).
   std::vector<double> ratios, held_out_ratios, ratios_all, compliance_ratios, balanced_ratios;
+  const std::vector<ResultantAsymmetry> resultants = MeasureActingResultants(setup, loads);
   std::printf("%-14s %12s %12s %9s   %12s %12s %10s\n", "load", "l2_rel before", "l2_rel after",
               "ratio", "mean_rel bef", "mean_rel aft", "all-domain");
   for (size_t j = 0; j < names.size(); ++j) {
@@ -410,8 +417,7 @@ int main(int argc, char** argv) {
                                  {"l2_rel_reduction", ratio},
                                  {"l2_rel_all_reduction", ratio_all},
                                  {"compliance_ratio", compliance_ratio}};
-    const ResultantAsymmetry resultant =
-        MeasureResultantAsymmetry(scene.mesh, *scene.group, ActingLoads(setup, loads.col(j)));
+    const ResultantAsymmetry& resultant = resultants[j];
     const double balanced_before = before_balanced[j].boundary.l2_rel;
     const double balanced_after = after_balanced[j].boundary.l2_rel;
     balanced_ratios.push_back(balanced_before / std::max(balanced_after, 1e-300));

@@ -50,6 +50,8 @@ COMMITTED=(
   "plate_d2_5k        plate_d2         0.09"
   "flange6_5k         flange6          0.1"
   "character_5k       character        0.07"
+  "rotor9_ball_5k     rotor9_ball      0.06"
+  "yoke_refined_6k    yoke_refined     0.07"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,

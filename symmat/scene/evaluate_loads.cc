@@ -1,7 +1,6 @@
 #include "symmat/scene/evaluate_loads.h"
 
 #include "symmat/fem/dof_map.h"
-#include "symmat/symmetry/load_resultant.h"
 
 namespace symmat {
 
@@ -23,6 +22,15 @@ bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eig
 
 Eigen::MatrixXd ActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads) {
   return ExpandRows(setup.dofs(), RestrictRows(setup.dofs(), loads));
+}
+
+std::vector<ResultantAsymmetry> MeasureActingResultants(const StaticSetup& setup,
+                                                        const Eigen::MatrixXd& loads) {
+  const Eigen::MatrixXd acting = ActingLoads(setup, loads);
+  std::vector<ResultantAsymmetry> resultants;
+  for (int j = 0; j < acting.cols(); ++j)
+    resultants.push_back(MeasureResultantAsymmetry(setup.mesh(), setup.group(), acting.col(j)));
+  return resultants;
 }
 
 Eigen::MatrixXd BalancedActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads) {

@@ -10,6 +10,7 @@
 
 #include "symmat/scene/static_setup.h"
 #include "symmat/symmetry/asymmetry_metrics.h"
+#include "symmat/symmetry/load_resultant.h"
 
 namespace symmat {
 
@@ -28,6 +29,11 @@ bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eig
 // The forces of `loads` (3 #V by L) that act: those on free nodes (a fixed node's goes into its
 // support).
 Eigen::MatrixXd ActingLoads(const StaticSetup& setup, const Eigen::MatrixXd& loads);
+
+// How far the resultant of each load's acting forces is from symmetric (MeasureResultantAsymmetry
+// in load_resultant.h), per column of `loads`.
+std::vector<ResultantAsymmetry> MeasureActingResultants(const StaticSetup& setup,
+                                                        const Eigen::MatrixXd& loads);
 
 // The acting forces with the asymmetric part of their resultant taken out (BalanceResultants in
 // load_resultant.h): evaluated, they show what is left of a load's asymmetry once the discrete

@@ -14,6 +14,7 @@
 #include "symmat/energy/asymmetry_residual.h"
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
+#include "symmat/scene/evaluate_loads.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 namespace symmat {
@@ -336,6 +337,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
     if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
                               setup.boundary_areas(), options.probe_integration, &probes, error))
       return false;
+    if (options.balance_probes) probes = BalancedActingLoads(setup, probes);
     groups.push_back(
         {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
   }

@@ -55,6 +55,14 @@ struct StiffnessOptimizationOptions {
   // How the probe bumps become nodal forces. Lumped (kNodal) on a graded mesh, a bump a few
   // elements wide has an asymmetric resultant, and the material learns to answer it.
   LoadIntegration probe_integration = LoadIntegration::kNodal;
+  // Takes the asymmetric part of each probe's net force and moment out (BalanceResultants in
+  // load_resultant.h), so that the probes carry the mesh's asymmetry and not their lumping's.
+  // Lumped on a mesh refined on one side, a bump a few elements wide gets an asymmetric
+  // resultant; on a part held by a slender support that can dominate its answer, and the
+  // material then learns the lumping of 30 bumps instead of the mesh. Off by default: the
+  // lumped probes' resultants also teach the material the lumping of other local loads
+  // (BUILD_NOTES.md, "Probes with balanced resultants").
+  bool balance_probes = false;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
   // enforced), entering the objective as guard_activation says. L-BFGS-B only: the trust

@@ -56,5 +56,32 @@ TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneS
   }
 }
 
+// The resultants the CLIs report are those of the acting forces: a push along the mirror normal
+// on a fixed node goes into the support and counts for nothing.
+TEST(MeasureActingResultants, MeasuresTheForcesOnFreeNodesOnly) {
+  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
+  const Reflection mirror(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  std::vector<FixedRegion> regions;
+  std::string error;
+  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
+  const auto setup =
+      StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
+  ASSERT_TRUE(setup) << error;
+  int fixed = 0, free = 0;
+  while (!setup->node_is_fixed()[fixed]) ++fixed;
+  while (setup->node_is_fixed()[free]) ++free;
+  Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(3 * mesh.num_nodes(), 3);
+  loads(3 * fixed, 0) = 1.0;  // on the support only
+  loads(3 * free, 1) = 1.0;   // the same push on a free node: all of it asymmetric
+  loads.col(2) = loads.col(0) + loads.col(1);
+  const std::vector<ResultantAsymmetry> r = MeasureActingResultants(*setup, loads);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].force, 0.0);
+  EXPECT_EQ(r[0].moment, 0.0);
+  EXPECT_NEAR(r[1].force, 1.0, 1e-12);
+  EXPECT_EQ(r[2].force, r[1].force);
+  EXPECT_EQ(r[2].moment, r[1].moment);
+}
+
 }  // namespace
 }  // namespace symmat

@@ -1,5 +1,6 @@
 #include "symmat/solver/optimize_stiffness.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/scene/evaluate_loads.h"
 #include "symmat/scene/scene_config.h"
+#include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/parse_symmetry.h"
 #include "symmat/symmetry/symmetric_loads.h"
 #include "tests/symmetry/symmetric_meshes.h"
@@ -336,6 +338,45 @@ TEST(OptimizeStiffness, IntegratesTheProbeLoadsAsAsked) {
     bumps.col(j) = IntegrateBodyForce(c.mesh, load.density);
   }
   EXPECT_TRUE(result.training.F.rightCols(5).isApprox(RestrictRows(c.setup->dofs(), bumps), 1e-14));
+}
+
+// By default the probes are the lumped bumps as they are; balance_probes takes the asymmetric
+// part of their resultants out.
+TEST(OptimizeStiffness, BalancesTheProbesResultantsWhenAsked) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  std::string error;
+  Eigen::MatrixXd bumps(3 * c.mesh.num_nodes(), 5);
+  for (int j = 0; j < 5; ++j) {
+    SymmetricLoad load;
+    ASSERT_TRUE(MakeSymmetricLoad("bump:" + std::to_string(j + 1), c.mesh, *c.group, &load, &error))
+        << error;
+    bumps.col(j) = DiscretizeLoad(c.mesh, load.density, c.setup->nodal_volumes());
+  }
+  StiffnessOptimizationOptions options = FastOptions(1);
+  options.force_compression = 0;  // keep the training forces as they are
+  ASSERT_FALSE(options.balance_probes);
+  for (const bool balance : {false, true}) {
+    options.balance_probes = balance;
+    StiffnessOptimizationResult result;
+    ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &result, &error)) << error;
+    ASSERT_EQ(result.training.F.cols(), 10 + 5);
+    const Eigen::MatrixXd trained = ExpandRows(c.setup->dofs(), result.training.F.rightCols(5));
+    const Eigen::MatrixXd expected =
+        balance ? BalancedActingLoads(*c.setup, bumps) : ActingLoads(*c.setup, bumps);
+    EXPECT_TRUE(trained.isApprox(expected, 1e-14)) << "balance_probes " << balance;
+    // cuboid_1k's mesh gives some bump a resultant 1e-4 or more asymmetric; balanced, none is.
+    double largest = 0;
+    for (int j = 0; j < 5; ++j) {
+      const ResultantAsymmetry r = MeasureResultantAsymmetry(c.mesh, *c.group, trained.col(j));
+      largest = std::max({largest, r.force, r.moment});
+    }
+    if (balance) {
+      EXPECT_LT(largest, 1e-12);
+    } else {
+      EXPECT_GT(largest, 1e-4);
+    }
+  }
 }
 
 // Known loads weighted by 1 / |u_i(1)|^2 count by their squared relative asymmetry; weighted by
