@@ -1,5 +1,7 @@
 #include "symmat/scene/evaluate_loads.h"
 
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "symmat/fem/fixed_regions.h"
@@ -11,15 +13,28 @@
 namespace symmat {
 namespace {
 
+// cuboid_1k under its mirror x = 0, clamped on the slab |x| <= 0.3.
+struct CuboidScene {
+  TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
+  Reflection mirror{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  std::unique_ptr<StaticSetup> setup;
+
+  CuboidScene() {
+    std::vector<FixedRegion> regions;
+    std::string error;
+    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
+    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
+    EXPECT_TRUE(setup) << error;
+  }
+};
+
 TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneSolve) {
-  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
-  const Reflection mirror(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
-  std::vector<FixedRegion> regions;
+  const CuboidScene scene;
+  ASSERT_TRUE(scene.setup);
+  const TetMesh& mesh = scene.mesh;
+  const Reflection& mirror = scene.mirror;
+  const StaticSetup* setup = scene.setup.get();
   std::string error;
-  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-  const auto setup =
-      StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
-  ASSERT_TRUE(setup) << error;
   Eigen::MatrixXd loads;
   ASSERT_TRUE(DiscretizeNamedLoads({"outward", "random:3"}, mesh, mirror, setup->nodal_volumes(),
                                    setup->boundary_areas(), setup->load_integration(), &loads,
@@ -59,14 +74,10 @@ TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneS
 // The resultants the CLIs report are those of the acting forces: a push along the mirror normal
 // on a fixed node goes into the support and counts for nothing.
 TEST(MeasureActingResultants, MeasuresTheForcesOnFreeNodesOnly) {
-  const TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
-  const Reflection mirror(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
-  std::vector<FixedRegion> regions;
-  std::string error;
-  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-  const auto setup =
-      StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
-  ASSERT_TRUE(setup) << error;
+  const CuboidScene scene;
+  ASSERT_TRUE(scene.setup);
+  const TetMesh& mesh = scene.mesh;
+  const StaticSetup* setup = scene.setup.get();
   int fixed = 0, free = 0;
   while (!setup->node_is_fixed()[fixed]) ++fixed;
   while (setup->node_is_fixed()[free]) ++free;
