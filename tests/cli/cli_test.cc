@@ -617,6 +617,25 @@ TEST_F(CliTest, EndPullGuardsAreOnByDefaultAndNoneTurnsThemOff) {
   EXPECT_EQ(report["iterations"].get<int>(), 3);
 }
 
+TEST_F(CliTest, ProbesAreLumpedByDefaultAndBalanceProbesChangesWhatIsTrainedOn) {
+  const std::string quick =
+      " --num_forces=8 --num_probe_loads=4 --num_held_out=0 --end_pull_guards=none "
+      "--validation_loads=0 --max_iterations=3 --progress=false --report=" +
+      Quote(Path("r.json"));
+  RunResult r = RunProgram(kOptimize, Cuboid() + quick);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json lumped = nlohmann::json::parse(ReadFile(Path("r.json")));
+  EXPECT_FALSE(lumped["training"]["balance_probes"].get<bool>());
+  EXPECT_EQ(lumped["training"]["probe_integration"], "nodal");
+  r = RunProgram(kOptimize, Cuboid() + quick + " --balance_probes");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json balanced = nlohmann::json::parse(ReadFile(Path("r.json")));
+  EXPECT_TRUE(balanced["training"]["balance_probes"].get<bool>());
+  // Other probes, another objective after the first step (both start at 1).
+  ASSERT_GE(balanced["objective_history"].size(), 2u);
+  EXPECT_NE(balanced["objective_history"][1], lumped["objective_history"][1]);
+}
+
 // --- Determinism of the whole program. ----------------------------------------------------------
 
 TEST_F(CliTest, TheSameInputGivesBitIdenticalOutputTwice) {
