@@ -119,6 +119,30 @@ void PointLocator::NearestOnTriangle(int f, const Eigen::Vector3d& y, double* di
   *distance = (y - ((*weights)[0] * a + (*weights)[1] * b + (*weights)[2] * c)).norm();
 }
 
+void PointLocator::KeepIfDeeper(int t, const Eigen::Vector3d& y, double* depth,
+                                PointLocation* location) const {
+  Eigen::Vector4d w;
+  if (!TetWeights(t, y, &w) || !(w.minCoeff() > *depth)) return;
+  *depth = w.minCoeff();
+  location->inside = true;
+  location->element = t;
+  location->weights = w;
+  for (int j = 0; j < 4; ++j) location->nodes[j] = mesh_.T(t, j);
+}
+
+void PointLocator::KeepIfNearer(int f, const Eigen::Vector3d& y, double* distance,
+                                PointLocation* location) const {
+  double d;
+  Eigen::Vector3d w;
+  NearestOnTriangle(f, y, &d, &w);
+  if (!(d < *distance || (d == *distance && f < location->element))) return;
+  *distance = d;
+  location->element = f;
+  location->weights << w, 0.0;
+  for (int j = 0; j < 3; ++j) location->nodes[j] = triangles_(f, j);
+  location->nodes[3] = location->nodes[2];
+}
+
 PointLocation PointLocator::Locate(const Eigen::Vector3d& y) const {
   PointLocation location;
   const double slack = 1e-9 * bounds_.sizes().norm();
@@ -127,17 +151,8 @@ PointLocation PointLocator::Locate(const Eigen::Vector3d& y) const {
     // shared faces: the smallest index among equal depths).
     const int cell = tet_grid_.Index(tet_grid_.CellOf(y));
     double best_depth = -std::numeric_limits<double>::infinity();
-    for (int i = tet_grid_.start[cell]; i < tet_grid_.start[cell + 1]; ++i) {
-      const int t = tet_grid_.items[i];
-      Eigen::Vector4d w;
-      if (TetWeights(t, y, &w) && w.minCoeff() > best_depth) {
-        best_depth = w.minCoeff();
-        location.inside = true;
-        location.element = t;
-        location.weights = w;
-        for (int j = 0; j < 4; ++j) location.nodes[j] = mesh_.T(t, j);
-      }
-    }
+    for (int i = tet_grid_.start[cell]; i < tet_grid_.start[cell + 1]; ++i)
+      KeepIfDeeper(tet_grid_.items[i], y, &best_depth, &location);
     if (location.inside) return location;
   }
   CHECK_GT(triangles_.rows(), 0) << "point outside the mesh and no boundary triangles given";
@@ -156,19 +171,8 @@ PointLocation PointLocator::Locate(const Eigen::Vector3d& y) const {
                                 x == centre.x() - ring || x == centre.x() + ring;
           if (!on_shell) continue;
           const int cell = triangle_grid_.Index({x, yy, z});
-          for (int i = triangle_grid_.start[cell]; i < triangle_grid_.start[cell + 1]; ++i) {
-            const int f = triangle_grid_.items[i];
-            double d;
-            Eigen::Vector3d w;
-            NearestOnTriangle(f, y, &d, &w);
-            if (d < best || (d == best && f < location.element)) {
-              best = d;
-              location.element = f;
-              location.weights << w, 0.0;
-              for (int j = 0; j < 3; ++j) location.nodes[j] = triangles_(f, j);
-              location.nodes[3] = location.nodes[2];
-            }
-          }
+          for (int i = triangle_grid_.start[cell]; i < triangle_grid_.start[cell + 1]; ++i)
+            KeepIfNearer(triangle_grid_.items[i], y, &best, &location);
         }
     const bool covers_grid =
         (lo.array() == 0).all() && (hi.array() == triangle_grid_.dims.array() - 1).all();
@@ -181,30 +185,10 @@ PointLocation PointLocator::Locate(const Eigen::Vector3d& y) const {
 PointLocation PointLocator::LocateBruteForce(const Eigen::Vector3d& y) const {
   PointLocation location;
   double best_depth = -std::numeric_limits<double>::infinity();
-  for (int t = 0; t < mesh_.num_tets(); ++t) {
-    Eigen::Vector4d w;
-    if (TetWeights(t, y, &w) && w.minCoeff() > best_depth) {
-      best_depth = w.minCoeff();
-      location.inside = true;
-      location.element = t;
-      location.weights = w;
-      for (int j = 0; j < 4; ++j) location.nodes[j] = mesh_.T(t, j);
-    }
-  }
+  for (int t = 0; t < mesh_.num_tets(); ++t) KeepIfDeeper(t, y, &best_depth, &location);
   if (location.inside) return location;
   double best = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < triangles_.rows(); ++f) {
-    double d;
-    Eigen::Vector3d w;
-    NearestOnTriangle(f, y, &d, &w);
-    if (d < best) {
-      best = d;
-      location.element = f;
-      location.weights << w, 0.0;
-      for (int j = 0; j < 3; ++j) location.nodes[j] = triangles_(f, j);
-      location.nodes[3] = location.nodes[2];
-    }
-  }
+  for (int f = 0; f < triangles_.rows(); ++f) KeepIfNearer(f, y, &best, &location);
   location.distance = best;
   return location;
 }

@@ -57,6 +57,13 @@ class PointLocator {
   bool TetWeights(int t, const Eigen::Vector3d& y, Eigen::Vector4d* weights) const;
   void NearestOnTriangle(int f, const Eigen::Vector3d& y, double* distance,
                          Eigen::Vector3d* weights) const;
+  // Makes tet t the *location if y lies in it deeper than *depth (the least barycentric weight
+  // in the tet kept so far); then *depth is t's.
+  void KeepIfDeeper(int t, const Eigen::Vector3d& y, double* depth, PointLocation* location) const;
+  // Makes boundary triangle f the *location if it is nearer y than *distance, or as near with a
+  // smaller index; then *distance is f's.
+  void KeepIfNearer(int f, const Eigen::Vector3d& y, double* distance,
+                    PointLocation* location) const;
 
   const TetMesh& mesh_;
   Eigen::MatrixX3i triangles_;
