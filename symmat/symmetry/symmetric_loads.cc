@@ -101,20 +101,24 @@ LoadDensity Symmetrize(const SymmetryGroup& group, LoadDensity phi) {
   };
 }
 
-// The monomials of degree <= degree (at most 3) in q = (x - centre) / scale.
-Eigen::VectorXd Monomials(const Eigen::Vector3d& q, int degree) {
-  std::vector<double> m = {1.0};
-  if (degree >= 1) m.insert(m.end(), {q.x(), q.y(), q.z()});
+// The monomials of degree <= degree (at most 3) in q = (x - centre) / scale: 1, 4, 10 or 20 of
+// them, on the stack (a symmetrized load evaluates them |G| times per node).
+using MonomialVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 20, 1>;
+MonomialVector Monomials(const Eigen::Vector3d& q, int degree) {
+  MonomialVector m(degree >= 3 ? 20 : degree == 2 ? 10 : degree == 1 ? 4 : 1);
+  m[0] = 1.0;
+  if (degree >= 1) m.segment<3>(1) = q;
   if (degree >= 2) {
-    m.insert(m.end(), {q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(),
-                       q.z() * q.x()});
+    m.segment<6>(4) << q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(),
+        q.z() * q.x();
   }
   if (degree >= 3) {
+    int i = 10;
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b)
-        for (int c = b; c < 3; ++c) m.push_back(q[a] * q[b] * q[c]);
+        for (int c = b; c < 3; ++c) m[i++] = q[a] * q[b] * q[c];
   }
-  return Eigen::Map<Eigen::VectorXd>(m.data(), m.size());
+  return m;
 }
 
 struct NormalizedFrame {
@@ -397,6 +401,10 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
              "with :P), random:SEED, surface:SEED, field:SEED, bump:SEED, tip:SEED, band:K or all";
     return false;
   }
+  // The symmetrized loads are symmetric by construction under a closed group
+  // (ValidateSymmetryGroup); gravity and the end loads only under some groups. Checking a
+  // symmetrized load would cost |G|^2 evaluations of its pattern per node.
+  if (name != "gravity" && end_load.empty()) return true;
   const double defect = LoadSymmetryDefect(mesh, group, load->density);
   if (defect > 1e-6) {
     *error = "load '" + name + "' is not symmetric under " + group.Name() + " (relative defect " +

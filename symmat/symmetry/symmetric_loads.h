@@ -22,8 +22,10 @@
 //   band:K     K in 0..8: a Gaussian band of the distance d from the plane or axis, centred at
 //              d / d_max = (1 + 2 floor(K / 3)) / 6 with width 1/6, radial, axial or tangential by
 //              K modulo 3 (stretch, bending and shear of the inner, middle and outer parts)
-// Every load is checked for symmetry at sample points; one that is not symmetric under the
-// group (gravity along a mirror normal, spin with a mirror) is an error naming the load.
+// random, surface, field, bump, tip and band are symmetrized, (1/|G|) sum_g T_g phi(g^{-1} x),
+// so symmetric under any closed group. gravity, down_ends, outward and spin are checked at every
+// mesh node; one that is not symmetric under the group (gravity along a mirror normal, spin with
+// a mirror) is an error naming the load.
 #ifndef SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_
 #define SYMMAT_SYMMETRY_SYMMETRIC_LOADS_H_
 
