@@ -45,9 +45,9 @@ DEFINE_string(
     load, "scene",
     "Loads to evaluate, comma-separated: gravity, down_ends, outward, spin, random:SEED, "
     "surface:SEED (a traction on the boundary), field:SEED (a random smooth field), bump:SEED, "
-    "tip:SEED, band:K "
-    "(symmat/symmetry/symmetric_loads.h), band:all (the bands symmetric under the group); 'all' "
-    "for every named load symmetric under the group; 'scene' for the scene's loads.");
+    "tip:SEED, band:K (symmat/symmetry/symmetric_loads.h); and, anywhere in the list, band:all "
+    "(the bands symmetric under the group), all (every named load symmetric under the group) "
+    "and scene (the scene's loads). A load named twice is measured once.");
 DEFINE_string(material, "",
               ".vtu with cell data stiffness_scale (and optional point data mass_scale).");
 DEFINE_string(output, "", "Output .vtu (input mesh, input node order).");
@@ -221,39 +221,48 @@ bool LoadScene(LoadedScene* scene, std::string* error) {
   return ReadMaterial(FLAGS_material, scene, error);
 }
 
+namespace {
+
+// The scene file's loads (every named load when it lists none). Under a --symmetry that replaced
+// the scene's group they need not be symmetric: those that are not are left out, with a note.
+std::vector<std::string> SceneLoadNames(const LoadedScene& scene) {
+  const std::vector<std::string> names = scene.config.loads.empty()
+                                             ? SymmetricLoadNames(scene.mesh, *scene.group)
+                                             : scene.config.loads;
+  if (!FlagSet("symmetry")) return names;
+  std::vector<std::string> kept;
+  for (const std::string& name : names) {
+    SymmetricLoad load;
+    std::string reason;
+    if (MakeSymmetricLoad(name, scene.mesh, *scene.group, &load, &reason)) {
+      kept.push_back(name);
+    } else {
+      std::fprintf(stderr, "note: scene load '%s' left out: %s\n", name.c_str(), reason.c_str());
+    }
+  }
+  return kept;
+}
+
+// The load names one item of --load stands for.
+std::vector<std::string> ExpandLoadItem(const LoadedScene& scene, const std::string& item) {
+  if (item == "all") return SymmetricLoadNames(scene.mesh, *scene.group);
+  if (item == "scene") return SceneLoadNames(scene);
+  if (item == "band:all") return BandLoadNames(scene.mesh, *scene.group);
+  if (item.empty()) return {};
+  return {item};
+}
+
+}  // namespace
+
 bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
                       std::vector<std::string>* names, std::string* error) {
   names->clear();
-  if (flag == "all") {
-    *names = SymmetricLoadNames(scene.mesh, *scene.group);
-  } else if (flag == "scene") {
-    *names = scene.config.loads.empty() ? SymmetricLoadNames(scene.mesh, *scene.group)
-                                        : scene.config.loads;
-    if (FlagSet("symmetry")) {
-      // --symmetry replaced the scene's group: its loads need not be symmetric under the new one.
-      std::vector<std::string> kept;
-      for (const std::string& name : *names) {
-        SymmetricLoad load;
-        std::string reason;
-        if (MakeSymmetricLoad(name, scene.mesh, *scene.group, &load, &reason)) {
-          kept.push_back(name);
-        } else {
-          std::fprintf(stderr, "note: scene load '%s' left out: %s\n", name.c_str(),
-                       reason.c_str());
-        }
-      }
-      *names = kept;
-    }
-  } else {
-    std::stringstream list(flag);
-    std::string name;
-    while (std::getline(list, name, ',')) {
-      if (name == "band:all") {
-        const std::vector<std::string> bands = BandLoadNames(scene.mesh, *scene.group);
-        names->insert(names->end(), bands.begin(), bands.end());
-      } else if (!name.empty()) {
-        names->push_back(name);
-      }
+  std::stringstream list(flag);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    for (const std::string& name : ExpandLoadItem(scene, item)) {
+      // A load named twice ("all,outward") is measured once.
+      if (std::find(names->begin(), names->end(), name) == names->end()) names->push_back(name);
     }
   }
   if (names->empty()) {

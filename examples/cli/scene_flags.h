@@ -51,8 +51,10 @@ struct LoadedScene {
 // Prints notes and warnings to stderr.
 bool LoadScene(LoadedScene* scene, std::string* error);
 
-// The loads --load asks for: a comma-separated list of names, "all" for every named load that
-// is symmetric under the group, "scene" for the scene file's loads (the default).
+// The loads --load asks for: a comma-separated list of names, in which "all" stands for every
+// named load that is symmetric under the group, "scene" for the scene file's loads (the default)
+// and "band:all" for the bands symmetric under the group. Each load appears once, in the order
+// first named.
 bool ResolveLoadNames(const LoadedScene& scene, const std::string& flag,
                       std::vector<std::string>* names, std::string* error);
 

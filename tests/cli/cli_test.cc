@@ -512,6 +512,19 @@ TEST_F(CliTest, BandAllNamesTheBandsSymmetricUnderTheGroup) {
   }
 }
 
+TEST_F(CliTest, AllAndSceneStandForTheirLoadsAnywhereInTheListAndEachLoadIsMeasuredOnce) {
+  // cuboid_1k's scene loads are down_ends and outward; all adds gravity.
+  const RunResult r = RunProgram(kEval, Cuboid() + " --load=random:3,all,outward,scene,random:3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<size_t> at;
+  for (const char* name : {"  random:3 ", "  gravity ", "  down_ends ", "  outward "}) {
+    at.push_back(r.output.find(name));
+    ASSERT_NE(at.back(), std::string::npos) << name << "\n" << r.output;
+    EXPECT_EQ(r.output.find(name, at.back() + 1), std::string::npos) << name << "\n" << r.output;
+  }
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end())) << "in the order first named\n" << r.output;
+}
+
 TEST_F(CliTest, AReferenceMeshIsComparedAnotherPartIsWarnedOfAndABrokenOneRejected) {
   WriteFile(Path("box.mesh"), BoxMedit());
   WriteFile(Path("fine.mesh"), BoxMedit(8));
