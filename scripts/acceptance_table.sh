@@ -6,6 +6,7 @@
 #       what the mass scale r alone changes in the rest-state accelerations (issue 5's measures)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/table_scenes.sh
 mode=static
 if [[ ${1:-} == --mass ]]; then mode=mass; shift; fi
 out=${1:-out/acceptance_$mode}
@@ -14,15 +15,11 @@ mkdir -p "$out"
 bin=build/bin/symmat_optimize
 [ -x "$bin" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
 if [[ $mode == static ]]; then
-  scenes=(cuboid_1k cuboid_5k cuboid_graded_5k cross_2k cross_6k fan_2k fan_6k fan5_3k bird_2k bird_6k star3_graded_2k star6_graded_4k
-          gear5_graded_5k gear5_dihedral_5k bracket_graded_3k star7_tilted_4k bracket_oblique_2k star2_graded_3k star8_graded_7k cuboid_bridge_5k
-          dumbbell_tetgen_4k wheel3_graded_3k prop4_pitched_4k star12_graded_6k cuboid_graded10_4k plate_d2_5k flange6_5k character_5k
-          rotor9_ball_5k yoke_refined_6k star24_graded_12k)
+  scenes=("${STATIC_SCENES[@]}")
   flags=()
   summarize=benchmarks/acceptance/summarize.py
 else
-  scenes=(cuboid_1k cuboid_graded_5k cross_2k fan_2k fan5_3k bird_2k star3_graded_2k star6_graded_4k gear5_graded_5k
-          bracket_graded_3k bracket_oblique_2k)
+  scenes=("${MASS_SCENES[@]}")
   flags=(--optimize_mass)
   summarize=benchmarks/acceptance/summarize_mass.py
 fi

@@ -7,13 +7,8 @@
 #   scripts/load_families.sh [OUT_DIR] [SCENE...] [-- extra symmat_optimize flags...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-out/load_families}
-shift || true
-scenes=()
-while [ $# -gt 0 ] && [ "$1" != "--" ]; do scenes+=("$1"); shift; done
-[ $# -gt 0 ] && shift
-flags=("$@")
-[ ${#scenes[@]} -gt 0 ] || scenes=(cuboid_5k cross_2k fan5_3k bird_2k star3_graded_2k star6_graded_4k gear5_graded_5k gear5_dihedral_5k bracket_graded_3k star7_tilted_4k bracket_oblique_2k star2_graded_3k star8_graded_7k dumbbell_tetgen_4k wheel3_graded_3k prop4_pitched_4k star12_graded_6k plate_d2_5k flange6_5k character_5k rotor9_ball_5k yoke_refined_6k star24_graded_12k)
+source scripts/table_scenes.sh
+parse_table_args out/load_families FAMILY_SCENES "$@"
 bin=build/bin/symmat_optimize
 [ -x "$bin" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
 mkdir -p "$out"
