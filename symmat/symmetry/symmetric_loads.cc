@@ -101,23 +101,11 @@ LoadDensity Symmetrize(const SymmetryGroup& group, LoadDensity phi) {
   };
 }
 
-// The monomials of degree <= degree (at most 3) in q = (x - centre) / scale: 1, 4, 10 or 20 of
-// them, on the stack (a symmetrized load evaluates them |G| times per node).
-using MonomialVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 20, 1>;
-MonomialVector Monomials(const Eigen::Vector3d& q, int degree) {
-  MonomialVector m(degree >= 3 ? 20 : degree == 2 ? 10 : degree == 1 ? 4 : 1);
-  m[0] = 1.0;
-  if (degree >= 1) m.segment<3>(1) = q;
-  if (degree >= 2) {
-    m.segment<6>(4) << q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(), q.y() * q.z(),
-        q.z() * q.x();
-  }
-  if (degree >= 3) {
-    int i = 10;
-    for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b)
-        for (int c = b; c < 3; ++c) m[i++] = q[a] * q[b] * q[c];
-  }
+// The 10 monomials of degree <= 2 in q: 1, q, the squares and the mixed products.
+Eigen::Matrix<double, 10, 1> QuadraticMonomials(const Eigen::Vector3d& q) {
+  Eigen::Matrix<double, 10, 1> m;
+  m << 1.0, q.x(), q.y(), q.z(), q.x() * q.x(), q.y() * q.y(), q.z() * q.z(), q.x() * q.y(),
+      q.y() * q.z(), q.z() * q.x();
   return m;
 }
 
@@ -140,7 +128,7 @@ LoadDensity RandomPolynomialLoad(const TetMesh& mesh, const SymmetryGroup& group
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 3; ++i) C(i, j) = normal(rng);
   return Symmetrize(group, [C, frame](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(C * Monomials((x - frame.centre) / frame.scale, 2));
+    return Eigen::Vector3d(C * QuadraticMonomials((x - frame.centre) / frame.scale));
   });
 }
 
@@ -412,21 +400,6 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     return false;
   }
   return true;
-}
-
-std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
-                                                      const SymmetryGroup& group, int degree) {
-  const NormalizedFrame frame = FrameOf(mesh, group);
-  const int num_monomials = static_cast<int>(Monomials(Eigen::Vector3d::Zero(), degree).size());
-  std::vector<LoadDensity> densities;
-  for (int j = 0; j < num_monomials; ++j)
-    for (int c = 0; c < 3; ++c) {
-      densities.push_back(Symmetrize(group, [frame, degree, j, c](const Eigen::Vector3d& x) {
-        return Eigen::Vector3d(Eigen::Vector3d::Unit(c) *
-                               Monomials((x - frame.centre) / frame.scale, degree)[j]);
-      }));
-    }
-  return densities;
 }
 
 std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {

@@ -63,12 +63,6 @@ std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup&
 bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const SymmetryGroup& group,
                        SymmetricLoad* load, std::string* error);
 
-// The symmetrizations of e_c m(q) for every component c and every monomial m of degree <= degree
-// (0..3) in the normalized coordinates q = (x - centre) / (half the bounding-box diagonal). Some
-// vanish or repeat under the group; callers orthogonalize.
-std::vector<LoadDensity> SymmetricPolynomialDensities(const TetMesh& mesh,
-                                                      const SymmetryGroup& group, int degree);
-
 // How a body-force density b becomes nodal forces (a traction always takes the boundary areas).
 enum class LoadIntegration {
   // The Galerkin load f_n = integral of N_n b over the mesh (IntegrateBodyForce): a symmetric
