@@ -27,6 +27,37 @@ TetMesh JitteredBox() {
   return mesh;
 }
 
+TEST(ComputeResultant, SumsTheForcesAndTheirMomentsAboutTheCentre) {
+  const TetMesh mesh = JitteredBox();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
+  // Two nodes: (0, 0, 1) at x_a and (1, 0, 0) at x_b.
+  const int a = 3, b = mesh.num_nodes() - 2;
+  f.segment<3>(3 * a) = Eigen::Vector3d::UnitZ();
+  f.segment<3>(3 * b) = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d c(0.5, -0.1, 0.2);
+  const Eigen::Vector3d xa = mesh.V.row(a).transpose(), xb = mesh.V.row(b).transpose();
+  const LoadResultant r = ComputeResultant(mesh, f, c);
+  EXPECT_TRUE(r.force.isApprox(Eigen::Vector3d(1, 0, 1), 1e-15));
+  const Eigen::Vector3d moment =
+      (xa - c).cross(Eigen::Vector3d::UnitZ()) + (xb - c).cross(Eigen::Vector3d::UnitX());
+  EXPECT_LT((r.moment - moment).norm(), 1e-15);
+}
+
+TEST(SymmetrizeResultant, KeepsWhatTheGroupAllowsAndAveragesTheRestAway) {
+  const LoadResultant r{Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6)};
+  // Mirror x = 0 (det T = -1): the force keeps its components in the plane, the moment (a
+  // pseudovector) only its component along the normal.
+  const LoadResultant mirrored =
+      SymmetrizeResultant(Reflection(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), r);
+  EXPECT_TRUE(mirrored.force.isApprox(Eigen::Vector3d(0, 2, 3), 1e-15));
+  EXPECT_TRUE(mirrored.moment.isApprox(Eigen::Vector3d(4, 0, 0), 1e-15));
+  // C3 about z: both keep only their z components.
+  const LoadResultant rotated =
+      SymmetrizeResultant(CyclicRotation(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 3), r);
+  EXPECT_LT((rotated.force - Eigen::Vector3d(0, 0, 3)).norm(), 1e-14);
+  EXPECT_LT((rotated.moment - Eigen::Vector3d(0, 0, 6)).norm(), 1e-14);
+}
+
 TEST(ResultantAsymmetry, IsAllOfAForceAlongTheMirrorNormalAndNoneOfOneInItsPlane) {
   const TetMesh mesh = JitteredBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
