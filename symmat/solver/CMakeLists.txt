@@ -3,4 +3,5 @@ target_sources(symmat PRIVATE
   bounded_lbfgs.cc
   compress_training_forces.cc
   optimize_stiffness.cc
-  stiffness_safeguard.cc)
+  stiffness_safeguard.cc
+  training_set.cc)

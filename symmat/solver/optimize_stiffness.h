@@ -1,9 +1,9 @@
 // The static step of the method: per-element Young's modulus scales s in [s_min, s_max] that make
 // symmetric loads give symmetric displacements (METHOD.md sections 5 and 6).
 //
-//   1. training forces: the N lowest symmetric modes (ComputeTrainingForces), the probe loads,
-//      optionally the scene's known loads, compressed to the directions that carry F(1)
-//      (CompressTrainingForces);
+//   1. the training set (BuildTrainingSet, training_set.h): the N lowest symmetric modes, the
+//      probe loads, optionally the scene's known loads, compressed to the directions that carry
+//      F(1);
 //   2. minimize F(s)/F(1) + w_r R(s) over the box from s = 1, with either
 //      - kLbfgsb: L-BFGS-B on the scalar form with the Gauss-Newton diagonal preconditioner
 //        (any size), or

@@ -1,0 +1,39 @@
+// The training set of the static step (METHOD.md section 5; the choices we measured are in
+// BUILD_NOTES.md, "Numerical choices"): up to three groups of forces,
+//
+//   - the modes: the N lowest symmetric modes inside Ker(S) (ComputeTrainingForces) with the
+//     paper's weights 1/lambda;
+//   - the probes: options.num_probe_loads smooth symmetric bumps, "bump:1", "bump:2", ...;
+//   - the known loads, when the scene gives them (paper section 5.4);
+//
+// the probes and the known loads each weighted within their group by 1 / |u_i(1)|^2 (or the
+// known ones by 1 / A_i(1)), every group scaled to its share of F(1), then compressed to the
+// directions that carry F(1) (CompressTrainingForces).
+#ifndef SYMMAT_SOLVER_TRAINING_SET_H_
+#define SYMMAT_SOLVER_TRAINING_SET_H_
+
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include "symmat/energy/training_forces.h"
+#include "symmat/scene/static_setup.h"
+#include "symmat/solver/compress_training_forces.h"
+#include "symmat/solver/optimize_stiffness.h"
+#include "symmat/symmetry/asymmetry_operator.h"
+
+namespace symmat {
+
+// op: the operator the training samples with, S_free its columns of the free dofs. Reads the
+// training fields of `options`: training, num_probe_loads, probe_share, probe_integration,
+// balance_probes, known_loads, known_share, known_weights_by_asymmetry and force_compression.
+// *training gets the compressed forces and weights (free dofs by forces) and the modes'
+// eigenvalues, kernel residual and dof count.
+bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
+                      const Eigen::SparseMatrix<double>& S_free,
+                      const StiffnessOptimizationOptions& options, TrainingForces* training,
+                      ForceCompression* compression, std::string* error);
+
+}  // namespace symmat
+
+#endif  // SYMMAT_SOLVER_TRAINING_SET_H_
