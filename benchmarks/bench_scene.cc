@@ -26,10 +26,7 @@ std::unique_ptr<BenchScene> LoadBenchScene(const std::string& scene_path) {
   CHECK(scene->setup) << scene_path << ": " << error;
   // The default training operator (StiffnessOptimizationOptions::samples = kDomainVolume).
   const AsymmetryOperator& op = scene->setup->volume_operator();
-  const DofMap& dofs = scene->setup->dofs();
-  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
-  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
-  scene->S_free = op.S * selector;
+  scene->S_free = RestrictColumns(scene->setup->dofs(), op.S);
   scene->row_weights = op.row_weights;
   return scene;
 }

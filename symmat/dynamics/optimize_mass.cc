@@ -14,13 +14,6 @@
 namespace symmat {
 namespace {
 
-// The columns of S (rows by 3 #V) at the free dofs.
-Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
-  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
-  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
-  return S * selector;
-}
-
 bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
   std::ostringstream msg;
   if (!(o.time_step > 0))
@@ -147,7 +140,7 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s,
   const AsymmetryOperator& op = options.samples == SampleSet::kBoundaryNodes
                                     ? setup.boundary_operator()
                                     : setup.volume_operator();
-  MassObjective objective(&system, &parameterization, FreeColumns(op.S, setup.dofs()),
+  MassObjective objective(&system, &parameterization, RestrictColumns(setup.dofs(), op.S),
                           op.row_weights, RestrictRows(setup.dofs(), loads), setup.FreeDofVolumes(),
                           options.weight_fidelity, options.weight_reg, options.weight_hinge);
   if (!objective.Initialize(error)) return false;

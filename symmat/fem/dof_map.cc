@@ -45,4 +45,12 @@ Eigen::MatrixXd ExpandRows(const DofMap& dofs, const Eigen::MatrixXd& free) {
   return full;
 }
 
+Eigen::SparseMatrix<double> RestrictColumns(const DofMap& dofs,
+                                            const Eigen::SparseMatrix<double>& op) {
+  CHECK_EQ(op.cols(), dofs.num_full());
+  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
+  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
+  return op * selector;
+}
+
 }  // namespace symmat

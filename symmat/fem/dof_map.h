@@ -4,11 +4,13 @@
 // The full numbering is node-major, dof 3 n + c for component c of node n (3 #V dofs). Free dofs
 // keep the relative order of their full dofs, so the stiffness restricted to free dofs has the
 // same band structure as the full one. Restrict/Expand move nodal vectors (one per column for
-// the *Rows versions) between the two numberings.
+// the *Rows versions) between the two numberings; RestrictColumns does it for an operator's
+// columns.
 #ifndef SYMMAT_FEM_DOF_MAP_H_
 #define SYMMAT_FEM_DOF_MAP_H_
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <vector>
 
 namespace symmat {
@@ -39,6 +41,11 @@ Eigen::MatrixXd RestrictRows(const DofMap& dofs, const Eigen::MatrixXd& full);
 
 // Expand applied to every column: num_free() x k -> (3 #V) x k, zero rows at fixed dofs.
 Eigen::MatrixXd ExpandRows(const DofMap& dofs, const Eigen::MatrixXd& free);
+
+// The columns of an operator on nodal vectors (rows by 3 #V) at the free dofs: rows by
+// num_free(), so that restricted times free equals the operator times the expanded vector.
+Eigen::SparseMatrix<double> RestrictColumns(const DofMap& dofs,
+                                            const Eigen::SparseMatrix<double>& op);
 
 }  // namespace symmat
 

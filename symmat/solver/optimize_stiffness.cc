@@ -24,12 +24,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
-  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
-  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
-  return S * selector;
-}
-
 // The guard loads on the free dofs (num_free by L) and their names: the end pulls of
 // options.end_pull_guards that load a free dof (L-BFGS-B only), then options.guard_loads; the
 // end pulls left out go to *skipped.
@@ -254,7 +248,7 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   }
   const auto start = std::chrono::steady_clock::now();
   const AsymmetryOperator& op = TrainingOperator(setup, options.samples);
-  const Eigen::SparseMatrix<double> S_free = FreeColumns(op.S, setup.dofs());
+  const Eigen::SparseMatrix<double> S_free = RestrictColumns(setup.dofs(), op.S);
   if (!BuildTrainingSet(setup, op, S_free, options, &result->training, &result->compression,
                         error)) {
     return false;

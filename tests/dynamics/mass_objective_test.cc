@@ -16,12 +16,6 @@ namespace symmat {
 namespace testing {
 namespace {
 
-Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S, const DofMap& dofs) {
-  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
-  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
-  return S * selector;
-}
-
 struct MassProblem {
   DynamicsScene scene;
   Eigen::VectorXd s;
@@ -41,7 +35,7 @@ struct MassProblem {
     loads << scene.Load("random:1"), scene.Load("random:2"), scene.Load("bump:3");
     const AsymmetryOperator& op = setup.volume_operator();
     objective = std::make_unique<MassObjective>(
-        system.get(), parameterization.get(), FreeColumns(op.S, setup.dofs()), op.row_weights,
+        system.get(), parameterization.get(), RestrictColumns(setup.dofs(), op.S), op.row_weights,
         RestrictRows(setup.dofs(), loads), setup.FreeDofVolumes(), /*weight_fidelity=*/2.0,
         /*weight_reg=*/0.5, weight_hinge);
     EXPECT_TRUE(objective->Initialize(&error)) << error;

@@ -20,13 +20,6 @@
 namespace symmat {
 namespace testing {
 
-inline Eigen::SparseMatrix<double> FreeColumns(const Eigen::SparseMatrix<double>& S,
-                                               const DofMap& dofs) {
-  Eigen::SparseMatrix<double> selector(dofs.num_full(), dofs.num_free());
-  for (int i = 0; i < dofs.num_free(); ++i) selector.insert(dofs.free_to_full[i], i) = 1.0;
-  return S * selector;
-}
-
 inline TetMesh AsymmetricMirroredBox(double length_scale = 1.0) {
   TetMesh mesh = MirroredHalfBox(4, 2, 2, /*jitter=*/0.0);
   JitterNodes(&mesh, 0.02, 17);
@@ -58,7 +51,7 @@ struct EnergyScene {
     EXPECT_TRUE(setup) << error;
     if (!setup) return;
     const AsymmetryOperator& op = setup->volume_operator();
-    S_free = FreeColumns(op.S, setup->dofs());
+    S_free = RestrictColumns(setup->dofs(), op.S);
     if (forces != nullptr) {
       training = *forces;
     } else {

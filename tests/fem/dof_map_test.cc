@@ -36,5 +36,18 @@ TEST(DofMap, RowVersionsActOnEveryColumn) {
   EXPECT_EQ(expanded.bottomRows<3>(), full.bottomRows<3>());
 }
 
+TEST(DofMap, RestrictColumnsGivesTheOperatorOnTheFreeDofs) {
+  const DofMap dofs = MakeDofMap(3, {false, true, false});
+  const Eigen::MatrixXd dense = Eigen::MatrixXd::Random(5, 9);
+  const Eigen::SparseMatrix<double> op = dense.sparseView();
+  const Eigen::SparseMatrix<double> restricted = RestrictColumns(dofs, op);
+  ASSERT_EQ(restricted.rows(), 5);
+  ASSERT_EQ(restricted.cols(), 6);
+  const Eigen::VectorXd free = Eigen::VectorXd::LinSpaced(6, 1.0, 6.0);
+  EXPECT_TRUE((restricted * free).isApprox(dense * Expand(dofs, free), 1e-14));
+  EXPECT_EQ(Eigen::MatrixXd(restricted).leftCols<3>(), dense.leftCols<3>());
+  EXPECT_EQ(Eigen::MatrixXd(restricted).rightCols<3>(), dense.rightCols<3>());
+}
+
 }  // namespace
 }  // namespace symmat

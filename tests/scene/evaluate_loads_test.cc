@@ -1,32 +1,15 @@
 #include "symmat/scene/evaluate_loads.h"
 
-#include <memory>
-
 #include <gtest/gtest.h>
 
-#include "symmat/fem/fixed_regions.h"
-#include "symmat/symmetry/builtin_groups.h"
 #include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/symmetric_loads.h"
-#include "tests/symmetry/symmetric_meshes.h"
+#include "tests/scene/cuboid_scene.h"
 
 namespace symmat {
 namespace {
 
-// cuboid_1k under its mirror x = 0, clamped on the slab |x| <= 0.3.
-struct CuboidScene {
-  TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
-  Reflection mirror{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
-  std::unique_ptr<StaticSetup> setup;
-
-  CuboidScene() {
-    std::vector<FixedRegion> regions;
-    std::string error;
-    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
-    EXPECT_TRUE(setup) << error;
-  }
-};
+using testing::CuboidScene;
 
 TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneSolve) {
   const CuboidScene scene;
