@@ -27,6 +27,14 @@ Eigen::VectorXd AsymmetriesAtOne(const StaticSetup& setup, const Eigen::MatrixXd
   return a;
 }
 
+// BuildTrainingSet with the default training operator (every node of Omega_1).
+bool Build(const CuboidScene& scene, const StiffnessOptimizationOptions& options,
+           TrainingForces* training, ForceCompression* compression, std::string* error) {
+  const AsymmetryOperator& op = scene.setup->volume_operator();
+  return BuildTrainingSet(*scene.setup, op, RestrictColumns(scene.setup->dofs(), op.S), options,
+                          training, compression, error);
+}
+
 StiffnessOptimizationOptions ThreeGroups(const CuboidScene& scene) {
   StiffnessOptimizationOptions options;
   options.training.num_forces = 8;
@@ -44,15 +52,12 @@ StiffnessOptimizationOptions ThreeGroups(const CuboidScene& scene) {
 TEST(BuildTrainingSet, GivesEveryGroupItsShareOfTheEnergyAtSEqualOne) {
   const CuboidScene scene;
   ASSERT_TRUE(scene.setup);
-  const AsymmetryOperator& op = scene.setup->volume_operator();
   StiffnessOptimizationOptions options = ThreeGroups(scene);
   options.force_compression = 0;  // the groups' columns stay as they are: 8 modes, 5, 3
   TrainingForces training;
   ForceCompression compression;
   std::string error;
-  ASSERT_TRUE(BuildTrainingSet(*scene.setup, op, RestrictColumns(scene.setup->dofs(), op.S),
-                               options, &training, &compression, &error))
-      << error;
+  ASSERT_TRUE(Build(scene, options, &training, &compression, &error)) << error;
   ASSERT_EQ(training.F.cols(), 16);
   EXPECT_EQ(compression.num_after, 16);
   EXPECT_EQ(training.eigenvalues.size(), 8);
@@ -72,15 +77,12 @@ TEST(BuildTrainingSet, GivesEveryGroupItsShareOfTheEnergyAtSEqualOne) {
 TEST(BuildTrainingSet, CompressesToTheDirectionsThatCarryTheEnergy) {
   const CuboidScene scene;
   ASSERT_TRUE(scene.setup);
-  const AsymmetryOperator& op = scene.setup->volume_operator();
   StiffnessOptimizationOptions options = ThreeGroups(scene);
   options.force_compression = 1e-3;
   TrainingForces training;
   ForceCompression compression;
   std::string error;
-  ASSERT_TRUE(BuildTrainingSet(*scene.setup, op, RestrictColumns(scene.setup->dofs(), op.S),
-                               options, &training, &compression, &error))
-      << error;
+  ASSERT_TRUE(Build(scene, options, &training, &compression, &error)) << error;
   EXPECT_EQ(compression.num_before, 16);
   EXPECT_LT(compression.num_after, 16);
   EXPECT_EQ(training.F.cols(), compression.num_after);
@@ -92,7 +94,6 @@ TEST(BuildTrainingSet, CompressesToTheDirectionsThatCarryTheEnergy) {
 TEST(BuildTrainingSet, RejectsAGroupWithNoAsymmetryToReduce) {
   const CuboidScene scene;
   ASSERT_TRUE(scene.setup);
-  const AsymmetryOperator& op = scene.setup->volume_operator();
   StiffnessOptimizationOptions options;
   options.training.num_forces = 8;
   options.num_probe_loads = 0;
@@ -100,8 +101,7 @@ TEST(BuildTrainingSet, RejectsAGroupWithNoAsymmetryToReduce) {
   TrainingForces training;
   ForceCompression compression;
   std::string error;
-  EXPECT_FALSE(BuildTrainingSet(*scene.setup, op, RestrictColumns(scene.setup->dofs(), op.S),
-                                options, &training, &compression, &error));
+  EXPECT_FALSE(Build(scene, options, &training, &compression, &error));
   EXPECT_NE(error.find("the known training forces give no asymmetry at s = 1"), std::string::npos)
       << error;
 }
