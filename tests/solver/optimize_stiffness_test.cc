@@ -300,6 +300,45 @@ TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {
   EXPECT_LT(result.final_asymmetry, 1.0);
 }
 
+// Both solvers minimize the same objective from s = 1; where its minimum is interior they must
+// reach the same one. The L-BFGS-B path has known-answer tests of its own
+// (bounded_lbfgs_test.cc), so this checks the residual form and Ceres against it. (With bounds
+// active at the minimum Ceres' projected Levenberg-Marquardt steps stall above it: BUILD_NOTES.md,
+// "Choices measured".)
+TEST(OptimizeStiffness, TrustRegionAndLbfgsbReachTheSameInteriorMinimumOnASmallBox) {
+  // The Kuhn split of the box is not mirror-symmetric; the slab fixes the nodes on x = 0.
+  const TetMesh mesh = testing::MakeBoxMesh({-1, -0.25, -0.25}, {1, 0.25, 0.25}, 6, 2, 2);
+  std::unique_ptr<SymmetryGroup> mirror;
+  std::vector<FixedRegion> regions;
+  std::string error;
+  ASSERT_TRUE(ParseSymmetry("reflection:0,0,0:1,0,0", &mirror, &error)) << error;
+  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.2", &regions, &error)) << error;
+  const std::unique_ptr<StaticSetup> setup =
+      StaticSetup::Create(mesh, *mirror, regions, MaterialParameters(), nullptr, &error);
+  ASSERT_TRUE(setup) << error;
+  StiffnessOptimizationOptions options = FastOptions(300);
+  options.training.num_forces = 4;
+  options.num_probe_loads = 2;
+  options.samples = TrainingSamples::kDomainBoundary;
+  options.end_pull_guards.clear();
+  options.safeguard.num_validation_loads = 0;
+  options.tolerance = 1e-12;
+  // s = 1 inside the box and a strong regularizer: the minimum is interior.
+  options.s_max = 2.0;
+  options.weight_reg = 10.0;
+  StiffnessOptimizationResult lbfgsb, trust_region;
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &lbfgsb, &error)) << error;
+  options.solver = StiffnessSolver::kTrustRegion;
+  options.max_iterations = 100;
+  ASSERT_TRUE(OptimizeStiffness(*setup, options, &trust_region, &error)) << error;
+  EXPECT_GT(lbfgsb.s.minCoeff(), options.s_min);
+  EXPECT_LT(lbfgsb.s.maxCoeff(), options.s_max);
+  EXPECT_LT(lbfgsb.summary.final_objective, 0.9);
+  EXPECT_NEAR(trust_region.summary.final_objective, lbfgsb.summary.final_objective,
+              1e-8 * lbfgsb.summary.final_objective);
+  EXPECT_LT((trust_region.s - lbfgsb.s).lpNorm<Eigen::Infinity>(), 1e-4);
+}
+
 TEST(OptimizeStiffness, GivesTheSameScalesWhenLengthsAndModulusAreRescaled) {
   const StiffnessOptimizationOptions options = FastOptions(20);
   std::string error;
