@@ -14,8 +14,8 @@
 #include "symmat/energy/asymmetry_residual.h"
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
-#include "symmat/symmetry/symmetric_loads.h"
 #include "symmat/solver/training_set.h"
+#include "symmat/symmetry/symmetric_loads.h"
 
 namespace symmat {
 namespace {
