@@ -68,6 +68,36 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
   return true;
 }
 
+// The objective at the trust-region iterate after Ceres' iteration `it`: Ceres reports the
+// rejected candidate's cost for an unsuccessful step, where the iterate stays where it was.
+// (Ceres' cost is half the sum of squares.)
+double IterateObjective(const ceres::IterationSummary& it, double previous) {
+  return it.step_is_successful ? 2.0 * it.cost : previous;
+}
+
+// A progress line per trust-region iteration while Ceres runs (every iteration up to 10, then
+// every 10th), as RunLbfgsb prints them; needs update_state_every_iteration so that s is current.
+class TrustRegionProgress : public ceres::IterationCallback {
+ public:
+  TrustRegionProgress(const Eigen::VectorXd* s, double s_min, double s_max)
+      : s_(s), s_min_(s_min), s_max_(s_max) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    objective_ = IterateObjective(it, objective_);
+    if (it.iteration > 10 && it.iteration % 10 != 0) return ceres::SOLVER_CONTINUE;
+    const int active =
+        static_cast<int>((s_->array() <= s_min_ || s_->array() >= s_max_).count());
+    std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s%s\n",
+                 it.iteration, objective_, it.gradient_max_norm, active,
+                 it.cumulative_time_in_seconds, it.step_is_successful ? "" : "  (step rejected)");
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const Eigen::VectorXd* s_;
+  const double s_min_, s_max_;
+  double objective_ = 0;
+};
+
 bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
                     const StiffnessOptimizationOptions& options,
                     StiffnessOptimizationResult* result, std::string* error) {
@@ -103,15 +133,17 @@ bool RunTrustRegion(AsymmetryEnergy* energy, const Regularizer& regularizer,
   solver_options.minimizer_progress_to_stdout = false;
   solver_options.logging_type = ceres::SILENT;
   solver_options.num_threads = 2;
+  TrustRegionProgress progress(&s, options.s_min, options.s_max);
+  if (options.progress) {
+    solver_options.update_state_every_iteration = true;
+    solver_options.callbacks.push_back(&progress);
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
-  // Ceres' cost is half the sum of squares.
+  double objective = 0;
   for (const ceres::IterationSummary& it : summary.iterations) {
-    result->summary.objective_history.push_back(2.0 * it.cost);
-    if (options.progress) {
-      std::fprintf(stderr, "  iter %4d  objective %.6e  |g| %.3e  %.2f s\n", it.iteration,
-                   2.0 * it.cost, it.gradient_max_norm, it.cumulative_time_in_seconds);
-    }
+    objective = IterateObjective(it, objective);
+    result->summary.objective_history.push_back(objective);
   }
   result->summary.iterations = static_cast<int>(summary.iterations.size()) - 1;
   result->summary.evaluations = summary.num_successful_steps + summary.num_unsuccessful_steps + 1;

@@ -305,23 +305,39 @@ TEST(OptimizeStiffness, TrustRegionSolverAlsoLowersTheObjectiveWithinBounds) {
 // (bounded_lbfgs_test.cc), so this checks the residual form and Ceres against it. (With bounds
 // active at the minimum Ceres' projected Levenberg-Marquardt steps stall above it: BUILD_NOTES.md,
 // "Choices measured".)
-TEST(OptimizeStiffness, TrustRegionAndLbfgsbReachTheSameInteriorMinimumOnASmallBox) {
-  // The Kuhn split of the box is not mirror-symmetric; the slab fixes the nodes on x = 0.
-  const TetMesh mesh = testing::MakeBoxMesh({-1, -0.25, -0.25}, {1, 0.25, 0.25}, 6, 2, 2);
+// A box of 144 tets under the mirror x = 0, fixed on x = 0: its Kuhn split is not
+// mirror-symmetric. Small enough for the trust region's dense Jacobian.
+struct SmallBox {
+  TetMesh mesh = testing::MakeBoxMesh({-1, -0.25, -0.25}, {1, 0.25, 0.25}, 6, 2, 2);
   std::unique_ptr<SymmetryGroup> mirror;
-  std::vector<FixedRegion> regions;
-  std::string error;
-  ASSERT_TRUE(ParseSymmetry("reflection:0,0,0:1,0,0", &mirror, &error)) << error;
-  ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.2", &regions, &error)) << error;
-  const std::unique_ptr<StaticSetup> setup =
-      StaticSetup::Create(mesh, *mirror, regions, MaterialParameters(), nullptr, &error);
-  ASSERT_TRUE(setup) << error;
-  StiffnessOptimizationOptions options = FastOptions(300);
+  std::unique_ptr<StaticSetup> setup;
+  SmallBox() {
+    std::vector<FixedRegion> regions;
+    std::string error;
+    EXPECT_TRUE(ParseSymmetry("reflection:0,0,0:1,0,0", &mirror, &error)) << error;
+    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.2", &regions, &error)) << error;
+    setup = StaticSetup::Create(mesh, *mirror, regions, MaterialParameters(), nullptr, &error);
+    EXPECT_TRUE(setup) << error;
+  }
+};
+
+// Few forces on the boundary samples, no guards, no safeguard.
+StiffnessOptimizationOptions SmallBoxOptions(int iterations) {
+  StiffnessOptimizationOptions options = FastOptions(iterations);
   options.training.num_forces = 4;
   options.num_probe_loads = 2;
   options.samples = TrainingSamples::kDomainBoundary;
   options.end_pull_guards.clear();
   options.safeguard.num_validation_loads = 0;
+  return options;
+}
+
+TEST(OptimizeStiffness, TrustRegionAndLbfgsbReachTheSameInteriorMinimumOnASmallBox) {
+  const SmallBox box;
+  ASSERT_TRUE(box.setup);
+  const StaticSetup* setup = box.setup.get();
+  std::string error;
+  StiffnessOptimizationOptions options = SmallBoxOptions(300);
   options.tolerance = 1e-12;
   // s = 1 inside the box and a strong regularizer: the minimum is interior.
   options.s_max = 2.0;
@@ -337,6 +353,32 @@ TEST(OptimizeStiffness, TrustRegionAndLbfgsbReachTheSameInteriorMinimumOnASmallB
   EXPECT_NEAR(trust_region.summary.final_objective, lbfgsb.summary.final_objective,
               1e-8 * lbfgsb.summary.final_objective);
   EXPECT_LT((trust_region.s - lbfgsb.s).lpNorm<Eigen::Infinity>(), 1e-4);
+}
+
+// Progress lines while either solver runs, and an objective history of the iterates: for the
+// trust region's rejected steps (Ceres reports the rejected candidate's cost) the objective
+// stays where the iterate is, so neither history ever rises.
+TEST(OptimizeStiffness, ReportsTheIteratesObjectiveWhileEitherSolverRuns) {
+  const SmallBox box;
+  ASSERT_TRUE(box.setup);
+  for (StiffnessSolver solver : {StiffnessSolver::kLbfgsb, StiffnessSolver::kTrustRegion}) {
+    StiffnessOptimizationOptions options = SmallBoxOptions(25);
+    options.solver = solver;
+    options.progress = true;
+    StiffnessOptimizationResult result;
+    std::string error;
+    ::testing::internal::CaptureStderr();
+    const bool ok = OptimizeStiffness(*box.setup, options, &result, &error);
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(ok) << error;
+    const std::vector<double>& history = result.summary.objective_history;
+    ASSERT_GE(history.size(), 10u);
+    for (size_t k = 1; k < history.size(); ++k) EXPECT_LE(history[k], history[k - 1]) << k;
+    // Every iteration up to 10: the lines of iterations 1 and 10, with their columns.
+    for (const char* line : {"  iter    1  objective ", "  iter   10  objective "})
+      EXPECT_NE(printed.find(line), std::string::npos) << line << "\n" << printed;
+    EXPECT_NE(printed.find("active bounds"), std::string::npos) << printed;
+  }
 }
 
 TEST(OptimizeStiffness, GivesTheSameScalesWhenLengthsAndModulusAreRescaled) {
