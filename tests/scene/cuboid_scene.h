@@ -1,5 +1,5 @@
 // The scene the tests of the static step share: scenes/cuboid_1k.msh under its mirror x = 0,
-// clamped (Dirichlet) on the slab |x| <= 0.3, the default material.
+// held on the slab |x| <= 0.3 (exact Dirichlet unless asked otherwise), the default material.
 #ifndef SYMMAT_TESTS_SCENE_CUBOID_SCENE_H_
 #define SYMMAT_TESTS_SCENE_CUBOID_SCENE_H_
 
@@ -22,11 +22,12 @@ struct CuboidScene {
   Reflection mirror{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
   std::unique_ptr<StaticSetup> setup;
 
-  CuboidScene() {
+  explicit CuboidScene(ConstraintModel constraints = ConstraintModel::kDirichlet) {
     std::vector<FixedRegion> regions;
     std::string error;
     EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
+    setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error,
+                                constraints);
     EXPECT_TRUE(setup) << error;
   }
 };

@@ -2,29 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include "symmat/fem/fixed_regions.h"
 #include "symmat/scene/static_setup.h"
-#include "symmat/symmetry/builtin_groups.h"
 #include "symmat/symmetry/symmetric_loads.h"
-#include "tests/symmetry/symmetric_meshes.h"
+#include "tests/scene/cuboid_scene.h"
 
 namespace symmat {
 namespace {
 
+// The cuboid held on its slab exactly (Dirichlet) and by the point-pair constraints.
 struct PointPairCuboid {
-  TetMesh mesh = testing::ReadSceneMesh("cuboid_1k.msh");
-  Reflection mirror{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
-  std::unique_ptr<StaticSetup> dirichlet, pairs;
-  PointPairCuboid() {
-    std::vector<FixedRegion> regions;
-    std::string error;
-    EXPECT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-    dirichlet = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
-    EXPECT_TRUE(dirichlet) << error;
-    pairs = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error,
-                                ConstraintModel::kPointPairs);
-    EXPECT_TRUE(pairs) << error;
-  }
+  testing::CuboidScene dirichlet_scene, pairs_scene{ConstraintModel::kPointPairs};
+  const TetMesh& mesh = dirichlet_scene.mesh;
+  const Reflection& mirror = dirichlet_scene.mirror;
+  const StaticSetup* dirichlet = dirichlet_scene.setup.get();
+  const StaticSetup* pairs = pairs_scene.setup.get();
 };
 
 TEST(PointConstraints, AreTheRegionsNodesAndTheirImagesWithEveryNodeFree) {
