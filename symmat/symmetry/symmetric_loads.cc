@@ -316,6 +316,10 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   std::string end_load;  // down_ends, outward or spin, over the outer `extent` of the distance
   double extent = 0;
   if (ParseEndLoad(name, &end_load, &extent, error) && extent < 0) return false;
+  // gravity and the end loads are symmetric under some groups only, so they are checked below;
+  // the other loads are symmetrized, symmetric by construction under a closed group
+  // (ValidateSymmetryGroup), and checking them would cost |G|^2 evaluations per node.
+  const bool symmetric_by_construction = name != "gravity" && end_load.empty();
   if (name == "gravity") {
     load->density = [down](const Eigen::Vector3d&) { return down; };
   } else if (end_load == "down_ends") {
@@ -389,10 +393,7 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
              "with :P), random:SEED, surface:SEED, field:SEED, bump:SEED, tip:SEED, band:K or all";
     return false;
   }
-  // The symmetrized loads are symmetric by construction under a closed group
-  // (ValidateSymmetryGroup); gravity and the end loads only under some groups. Checking a
-  // symmetrized load would cost |G|^2 evaluations of its pattern per node.
-  if (name != "gravity" && end_load.empty()) return true;
+  if (symmetric_by_construction) return true;
   const double defect = LoadSymmetryDefect(mesh, group, load->density);
   if (defect > 1e-6) {
     *error = "load '" + name + "' is not symmetric under " + group.Name() + " (relative defect " +
