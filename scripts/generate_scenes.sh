@@ -53,6 +53,7 @@ COMMITTED=(
   "rotor9_ball_5k     rotor9_ball      0.06"
   "yoke_refined_6k    yoke_refined     0.07"
   "star24_graded_12k  star24_graded    0.09"
+  "fan_radial_6k      fan_radial       0.1"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
