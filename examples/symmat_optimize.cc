@@ -11,6 +11,7 @@
 //   symmat_optimize --scene=scenes/fan_2k.json --output=fan.vtu --report=fan.json
 //   symmat_optimize --solver=trust_region --scene=scenes/cuboid_1k.json
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -49,6 +50,11 @@ DEFINE_string(force_model, "density",
 DEFINE_int32(num_probe_loads, 30,
              "Smooth symmetric bump loads (bump:1...) trained beside the modes.");
 DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to the modes.");
+DEFINE_int32(num_smooth_probe_loads, 10,
+             "Random smooth symmetric loads trained beside the modes and bumps: this many "
+             "random:2001... (quadratic polynomials) and as many field:2001... (random fields).");
+DEFINE_double(smooth_probe_share, 1.0,
+              "Share of the smooth probe loads in F(1), relative to the modes.");
 DEFINE_string(probe_integration, "nodal",
               "How the probe bumps become nodal forces: nodal (lumped) or consistent (the "
               "Galerkin load; --load_integration names the other loads').");
@@ -106,10 +112,13 @@ DEFINE_string(mass_samples, "boundary",
               "Where the mass step samples the acceleration asymmetry. Options are: boundary (the "
               "boundary nodes of "
               "the fundamental domain, as the reports), volume (all its nodes).");
-DEFINE_int32(validation_loads, 10,
-             "Safeguard of the static step: validation loads random:501... and field:501..., this "
-             "many of each (at most 500); s steps back towards 1 until none of them gets worse "
-             "(0: none).");
+DEFINE_int32(validation_loads, 40,
+             "Safeguard of the static step: validation loads of each of --validation_kinds, seeds "
+             "501..., this many of each (at most 500); s steps back towards 1 until none of them "
+             "gets worse (0: none).");
+DEFINE_string(validation_kinds, "random,field,surface",
+              "Safeguard of the static step: the families of its validation loads, "
+              "comma-separated, of random, field, surface, bump and tip (seeds 501...).");
 DEFINE_int32(safeguard_steps, 10,
              "Safeguard of the static step: the steps t = k / this that it tries.");
 DEFINE_double(validation_min_ratio, 1.0,
@@ -157,6 +166,8 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
+  options->num_smooth_probe_loads = FLAGS_num_smooth_probe_loads;
+  options->smooth_probe_share = FLAGS_smooth_probe_share;
   if (!ParseLoadIntegration(FLAGS_probe_integration, &options->probe_integration)) {
     *error =
         "--probe_integration: expected consistent or nodal, got '" + FLAGS_probe_integration + "'";
@@ -198,6 +209,13 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   }
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
+  if (FLAGS_num_probe_loads < 0) return *error = "--num_probe_loads must be non-negative", false;
+  if (FLAGS_num_smooth_probe_loads < 0)
+    return *error = "--num_smooth_probe_loads must be non-negative", false;
+  if (!(FLAGS_probe_share > 0) || !std::isfinite(FLAGS_probe_share))
+    return *error = "--probe_share must be positive", false;
+  if (!(FLAGS_smooth_probe_share > 0) || !std::isfinite(FLAGS_smooth_probe_share))
+    return *error = "--smooth_probe_share must be positive", false;
   if (FLAGS_max_iterations < 0) return *error = "--max_iterations must be non-negative", false;
   if (!(FLAGS_time_limit >= 0)) return *error = "--time_limit must be non-negative", false;
   if (!(FLAGS_force_compression >= 0 && FLAGS_force_compression < 1)) {
@@ -250,6 +268,20 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
            false;
   if (FLAGS_safeguard_steps < 1) return *error = "--safeguard_steps must be at least 1", false;
   options->safeguard.num_validation_loads = FLAGS_validation_loads;
+  options->safeguard.kinds.clear();
+  std::stringstream kinds(FLAGS_validation_kinds);
+  for (std::string kind; std::getline(kinds, kind, ',');) {
+    if (kind != "random" && kind != "field" && kind != "surface" && kind != "bump" &&
+        kind != "tip") {
+      return *error = "--validation_kinds: '" + kind +
+                      "' is not a load family with seeds (expected random, field, surface, bump "
+                      "or tip, comma-separated)",
+             false;
+    }
+    options->safeguard.kinds.push_back(kind);
+  }
+  if (options->safeguard.kinds.empty() && FLAGS_validation_loads > 0)
+    return *error = "--validation_kinds: empty (use --validation_loads=0 for no safeguard)", false;
   options->safeguard.steps = FLAGS_safeguard_steps;
   options->safeguard.min_ratio = FLAGS_validation_min_ratio;
   // Mass-step flags, checked before the static step runs.
@@ -379,6 +411,8 @@ int main(int argc, char** argv) {
       {"force_model", FLAGS_force_model},
       {"probe_integration", FLAGS_probe_integration},
       {"balance_probes", FLAGS_balance_probes},
+      {"num_probe_loads", FLAGS_num_probe_loads},
+      {"num_smooth_probe_loads", FLAGS_num_smooth_probe_loads},
       {"train_on_loads", train_on_loads},
       {"kernel_residual", result.training.max_kernel_residual},
       {"eigenvalues", std::vector<double>(result.training.eigenvalues.data(),

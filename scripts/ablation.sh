@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Measures the engineering choices of the static step side by side (BUILD_NOTES.md, "Choices
 # measured"): each configuration on each scene, held-out loads only, a fixed iteration budget.
-# The training choices alone: every configuration runs without the end-pull guards (measured
-# before they became the default; extra flags after MAX_ITERATIONS are added to every run).
+# The training choices alone: every configuration runs without the end-pull guards, the smooth
+# probe loads and the safeguard, which came later (extra flags after MAX_ITERATIONS are added to
+# every run).
 #   scripts/ablation.sh [OUT_DIR] [MAX_ITERATIONS] [extra symmat_optimize flags...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/ablation}
 iterations=${2:-200}
 shift 2 || shift $#
-extra=(--end_pull_guards=none "$@")
+extra=(--end_pull_guards=none --num_smooth_probe_loads=0 --validation_loads=0 "$@")
 mkdir -p "$out"
 bin=build/bin/symmat_optimize
 scenes=(cuboid_5k cuboid_graded_5k cross_2k fan_2k fan5_3k bird_2k)

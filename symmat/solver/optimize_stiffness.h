@@ -63,6 +63,13 @@ struct StiffnessOptimizationOptions {
   // lumped probes' resultants also teach the material the lumping of other local loads
   // (BUILD_NOTES.md, "Probes with balanced resultants").
   bool balance_probes = false;
+  // Smooth probe loads: num_smooth_probe_loads random smooth symmetric loads of each of two
+  // families, "random:2001"... (quadratic polynomials) and "field:2001"... (Gaussian random
+  // fields), seeds that no table, validation or held-out load uses; one group, each weighted by
+  // 1 / |u_i(1)|^2 as the bumps are, its share of F(1) smooth_probe_share. The bumps teach local
+  // loads, these the global smooth ones (BUILD_NOTES.md, "Smooth probe loads").
+  int num_smooth_probe_loads = 10;
+  double smooth_probe_share = 1.0;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
   // enforced), entering the objective as guard_activation says. L-BFGS-B only: the trust

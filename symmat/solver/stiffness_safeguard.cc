@@ -28,9 +28,9 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
              "the held-out 1001...)";
     return false;
   }
-  for (const char* kind : {"random:", "field:"})
+  for (const std::string& kind : options.kinds)
     for (int k = 0; k < options.num_validation_loads; ++k)
-      result->validation_loads.push_back(kind + std::to_string(501 + k));
+      result->validation_loads.push_back(kind + ":" + std::to_string(501 + k));
   Eigen::MatrixXd loads;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
                             setup.nodal_volumes(), setup.boundary_areas(), setup.load_integration(),

@@ -2,7 +2,8 @@
 //
 // Training sees modes, bumps and end pulls; an unseen part can still make some other load more
 // asymmetric than at s = 1 (the 10x-graded cuboid of BUILD_NOTES.md, "The hard case"). The
-// safeguard measures validation loads, random:501... and field:501..., at the optimized scales
+// safeguard measures validation loads, by default random:501..., field:501... and surface:501...
+// (kinds below), at the optimized scales
 // stepped back towards 1, s(t) = 1 + t (s - 1), and keeps the largest t = k / steps (k = steps
 // ... 0) at which none of them is more asymmetric than at s = 1 by l2_rel, on the boundary nodes
 // of Omega_1 and on every boundary node. s(t) stays in the bounds (a convex combination of s and
@@ -20,7 +21,10 @@
 namespace symmat {
 
 struct StiffnessSafeguardOptions {
-  int num_validation_loads = 10;  // of each kind, at most 500; 0: no safeguard
+  int num_validation_loads = 40;  // of each kind, at most 500; 0: no safeguard
+  // Load families of the validation loads (symmetric_loads.h), seeds 501...: the body-force
+  // polynomials and fields, and the tractions, a family no training group uses.
+  std::vector<std::string> kinds = {"random", "field", "surface"};
   int steps = 10;
   double min_ratio = 1.0;  // the least accepted l2_rel(s = 1) / l2_rel(s(t)) of a validation load
 };

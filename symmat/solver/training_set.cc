@@ -75,6 +75,13 @@ bool CombineTrainingGroups(const StaticSetup& setup, const AsymmetryOperator& op
 
 }  // namespace
 
+std::vector<std::string> SmoothProbeLoadNames(int count) {
+  std::vector<std::string> names;
+  for (const char* family : {"random:", "field:"})
+    for (int j = 0; j < count; ++j) names.push_back(family + std::to_string(kSmoothProbeSeed + j));
+  return names;
+}
+
 bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
                       const Eigen::SparseMatrix<double>& S_free,
                       const StiffnessOptimizationOptions& options, TrainingForces* training,
@@ -95,6 +102,15 @@ bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
     if (options.balance_probes) probes = BalancedActingLoads(setup, probes);
     groups.push_back(
         {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
+  }
+  if (options.num_smooth_probe_loads > 0) {
+    Eigen::MatrixXd smooth;
+    if (!DiscretizeNamedLoads(SmoothProbeLoadNames(options.num_smooth_probe_loads), setup.mesh(),
+                              setup.group(), setup.nodal_volumes(), setup.boundary_areas(),
+                              options.probe_integration, &smooth, error))
+      return false;
+    groups.push_back({"smooth probe", RestrictRows(setup.dofs(), smooth), Eigen::VectorXd(),
+                      options.smooth_probe_share});
   }
   if (options.known_loads.cols() > 0) {
     groups.push_back({"known", RestrictRows(setup.dofs(), options.known_loads), Eigen::VectorXd(),

@@ -397,6 +397,20 @@ TEST_F(CliTest, InvalidBoundsAreRejectedNamingTheFlags) {
   ExpectFailure(kOptimize, Cuboid() + " --s_min=nan" + kQuick, {"--s_min"});
 }
 
+TEST_F(CliTest, NegativeProbeCountsAndSharesAreRejectedNamingTheFlags) {
+  for (const std::string flag : {"--num_probe_loads=-1", "--num_smooth_probe_loads=-2",
+                                 "--probe_share=0", "--smooth_probe_share=nan"}) {
+    // After kQuick, whose --num_probe_loads=0 it overrides.
+    ExpectFailure(kOptimize, Cuboid() + kQuick + " " + flag, {flag.substr(0, flag.find('='))});
+  }
+}
+
+TEST_F(CliTest, AValidationFamilyWithoutSeedsIsRejectedNamingIt) {
+  ExpectFailure(kOptimize, Cuboid() + kQuick + " --validation_kinds=random,gravity",
+                {"--validation_kinds", "'gravity'"});
+  ExpectFailure(kOptimize, Cuboid() + kQuick + " --validation_kinds=", {"--validation_kinds"});
+}
+
 TEST_F(CliTest, MoreTrainingForcesThanTheKernelAllowsAreRejected) {
   ExpectFailure(
       kOptimize,

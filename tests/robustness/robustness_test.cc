@@ -104,6 +104,7 @@ StiffnessOptimizationOptions FewIterations(int iterations, int num_forces = 8) {
   options.progress = false;
   options.training.num_forces = num_forces;
   options.num_probe_loads = 4;
+  options.num_smooth_probe_loads = 2;
   return options;
 }
 
@@ -233,7 +234,10 @@ TEST(HardMeshes, TenfoldSizeContrastAcrossTheMirrorIsMeasuredAndReduced) {
   const std::vector<double> before =
       L2Rel(*scene, Eigen::VectorXd::Ones(scene->mesh.num_tets()), loads);
   for (double l2 : before) EXPECT_GT(l2, 1e-3);  // clearly asymmetric
-  const StiffnessOptimizationResult result = OptimizeAndCheck(*scene, FewIterations(8), 0.1);
+  // The optimizer itself: on this mesh the safeguard keeps s = 1 (stiffness_safeguard_test.cc).
+  StiffnessOptimizationOptions options = FewIterations(8);
+  options.safeguard.num_validation_loads = 0;
+  const StiffnessOptimizationResult result = OptimizeAndCheck(*scene, options, 0.1);
   const std::vector<double> after = L2Rel(*scene, result.s, loads);
   EXPECT_LT(after[0], before[0]);
 }

@@ -50,6 +50,7 @@ StiffnessOptimizationOptions FastOptions(int iterations) {
   options.progress = false;
   options.training.num_forces = 10;
   options.num_probe_loads = 5;
+  options.num_smooth_probe_loads = 0;  // the tests count the columns: 10 modes, 5 bumps
   return options;
 }
 

@@ -70,9 +70,10 @@ TEST(StiffnessSafeguard, StepsBackAsFarAsItMustAndNoFurther) {
   StiffnessSafeguardResult result;
   std::string error;
   ASSERT_TRUE(ApplyStiffnessSafeguard(*scene.setup, options, &s, &result, &error)) << error;
-  ASSERT_EQ(result.validation_loads.size(), 6u);
+  ASSERT_EQ(result.validation_loads.size(), 9u);
   EXPECT_EQ(result.validation_loads.front(), "random:501");
-  EXPECT_EQ(result.validation_loads.back(), "field:503");
+  EXPECT_EQ(result.validation_loads[5], "field:503");
+  EXPECT_EQ(result.validation_loads.back(), "surface:503");
   ASSERT_LT(result.step, 1.0);
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(s.size());
   EXPECT_LT((s - (ones + result.step * (random_s - ones))).norm(), 1e-12);
@@ -89,6 +90,21 @@ TEST(StiffnessSafeguard, StepsBackAsFarAsItMustAndNoFurther) {
     if (WorstRatio(*scene.setup, {name}, random_s) < 1.0) worse.push_back(name);
   EXPECT_FALSE(worse.empty());
   EXPECT_EQ(result.worse_at_optimum, worse);
+}
+
+TEST(StiffnessSafeguard, ValidatesOnTheFamiliesItIsGiven) {
+  const SceneSetup scene("cuboid_1k.json");
+  ASSERT_TRUE(scene.setup);
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(scene.mesh.num_tets());
+  StiffnessSafeguardOptions options;
+  options.num_validation_loads = 2;
+  options.kinds = {"tip", "surface"};
+  StiffnessSafeguardResult result;
+  std::string error;
+  ASSERT_TRUE(ApplyStiffnessSafeguard(*scene.setup, options, &s, &result, &error)) << error;
+  EXPECT_EQ(result.validation_loads,
+            (std::vector<std::string>{"tip:501", "tip:502", "surface:501", "surface:502"}));
+  EXPECT_EQ(result.step, 1.0);  // s = 1 is as asymmetric as s = 1
 }
 
 TEST(StiffnessSafeguard, KeepsScalesThatLeaveASymmetricMeshSymmetric) {
@@ -145,10 +161,13 @@ TEST(StiffnessSafeguard, KeepsTheTenfoldGradedCuboidsUnseenLoadsFromGettingWorse
   // case"); with the safeguard none of the held-out ones gets worse.
   const SceneSetup scene("cuboid_graded10_4k.json");
   ASSERT_TRUE(scene.setup);
+  // The training of session 9, without the smooth probes: after 30 iterations it makes loads it
+  // never saw worse there, the case the safeguard was built for.
   StiffnessOptimizationOptions options;
   options.max_iterations = 30;
   options.progress = false;
   options.end_pull_guards.clear();
+  options.num_smooth_probe_loads = 0;
   const std::vector<std::string> held_out = {"random:1001", "random:1009", "down_ends"};
   StiffnessOptimizationResult result;
   std::string error;
