@@ -10,8 +10,9 @@
 //                              enlarged by 10% (inside and outside points), time per batch.
 //   BM_TrainingForces          ComputeTrainingForces (40 modes, shift-invert Lanczos).
 //
-// The training set is the real one (OptimizeStiffness' 40 modes + 30 probe loads). Scenes: the
-// committed cuboid_1k, cuboid_5k and cuboid_12k, or SYMMAT_BENCH_SCENES (comma-separated).
+// The training set is the real one (OptimizeStiffness' defaults: 40 modes, 30 bumps and 20 smooth
+// probe loads, compressed). Scenes: the committed cuboid_1k, cuboid_5k and cuboid_12k, or
+// SYMMAT_BENCH_SCENES (comma-separated).
 //
 // Run: bm_energy --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>

@@ -313,9 +313,10 @@ def main():
               "median_l2_rel_random_before", "median_l2_rel_random_after", "reduction_random", "solver_message"]
     write_csv(os.path.join(out, "table1.csv"), table, fields)
 
-    md.append("## Table 1 (symmat_optimize, default options: 40 modes + 30 probe loads compressed to the "
-              "directions that carry F(1), L-BFGS-B, Gauss-Newton preconditioner, end-pull guards "
-              "switched on where a pull got worse)\n")
+    md.append("## Table 1 (symmat_optimize, default options: 40 modes, 30 bump and 20 smooth probe "
+              "loads compressed to the directions that carry F(1), L-BFGS-B, Gauss-Newton "
+              "preconditioner, end-pull guards switched on where a pull got worse, the safeguard on "
+              "120 validation loads)\n")
     md.append("Only meshes up to 4k tets ran to convergence (cap 500, or 50 in quick mode); bigger ones "
               "ran with the small iteration cap in the `(cap)` column (20; fewer for the largest meshes): "
               "their optimization time is for those iterations, not to convergence (a run that switched "
