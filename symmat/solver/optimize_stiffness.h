@@ -67,7 +67,8 @@ struct StiffnessOptimizationOptions {
   // families, "random:2001"... (quadratic polynomials) and "field:2001"... (Gaussian random
   // fields), seeds that no table, validation or held-out load uses; one group, each weighted by
   // 1 / |u_i(1)|^2 as the bumps are, its share of F(1) smooth_probe_share. The bumps teach local
-  // loads, these the global smooth ones (BUILD_NOTES.md, "Smooth probe loads").
+  // loads, these the global smooth ones (BUILD_NOTES.md, "Smooth probe loads and a wider
+  // safeguard").
   int num_smooth_probe_loads = 10;
   double smooth_probe_share = 1.0;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of

@@ -1,12 +1,12 @@
 // The static step's safeguard on loads that neither training nor the reports use.
 //
-// Training sees modes, bumps and end pulls; an unseen part can still make some other load more
-// asymmetric than at s = 1 (the 10x-graded cuboid of BUILD_NOTES.md, "The hard case"). The
-// safeguard measures validation loads, by default random:501..., field:501... and surface:501...
-// (kinds below), at the optimized scales
-// stepped back towards 1, s(t) = 1 + t (s - 1), and keeps the largest t = k / steps (k = steps
-// ... 0) at which none of them is more asymmetric than at s = 1 by l2_rel, on the boundary nodes
-// of Omega_1 and on every boundary node. s(t) stays in the bounds (a convex combination of s and
+// Training sees modes, bumps, smooth probe loads and end pulls; an unseen part can still make some
+// other load more asymmetric than at s = 1 (the 10x-graded cuboid of BUILD_NOTES.md, "The hard
+// case"). The safeguard measures validation loads, by default random:501..., field:501... and
+// surface:501... (kinds below), at the optimized scales stepped back towards 1,
+// s(t) = 1 + t (s - 1), and keeps the largest t = k / steps (k = steps ... 0) at which none of
+// them is more asymmetric than at s = 1 by l2_rel, on the boundary nodes of Omega_1 and on every
+// boundary node. s(t) stays in the bounds (a convex combination of s and
 // the start 1), and t = 0 is s = 1. The mass step's safeguard is the same rule on r.
 #ifndef SYMMAT_SOLVER_STIFFNESS_SAFEGUARD_H_
 #define SYMMAT_SOLVER_STIFFNESS_SAFEGUARD_H_
