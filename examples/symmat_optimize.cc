@@ -118,7 +118,8 @@ DEFINE_int32(validation_loads, 40,
              "gets worse (0: none).");
 DEFINE_string(validation_kinds, "random,field,surface",
               "Safeguard of the static step: the families of its validation loads, "
-              "comma-separated, of random, field, surface, bump and tip (seeds 501...).");
+              "comma-separated, of the families with seeds: random, surface, field, bump, tip "
+              "(seeds 501...).");
 DEFINE_int32(safeguard_steps, 10,
              "Safeguard of the static step: the steps t = k / this that it tries.");
 DEFINE_double(validation_min_ratio, 1.0,
@@ -270,12 +271,13 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->safeguard.num_validation_loads = FLAGS_validation_loads;
   options->safeguard.kinds.clear();
   std::stringstream kinds(FLAGS_validation_kinds);
+  const std::vector<std::string>& seeded = SeededLoadFamilies();
   for (std::string kind; std::getline(kinds, kind, ',');) {
-    if (kind != "random" && kind != "field" && kind != "surface" && kind != "bump" &&
-        kind != "tip") {
-      return *error = "--validation_kinds: '" + kind +
-                      "' is not a load family with seeds (expected random, field, surface, bump "
-                      "or tip, comma-separated)",
+    if (std::find(seeded.begin(), seeded.end(), kind) == seeded.end()) {
+      std::string expected;
+      for (const std::string& family : seeded) expected += (expected.empty() ? "" : ", ") + family;
+      return *error = "--validation_kinds: '" + kind + "' is not a load family with seeds (" +
+                      expected + ", comma-separated)",
              false;
     }
     options->safeguard.kinds.push_back(kind);

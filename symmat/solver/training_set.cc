@@ -92,22 +92,22 @@ bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
     return false;
   }
   std::vector<TrainingGroup> groups = {{"modes", modes.F, modes.weights, 1.0}};
+  const auto discretize_probes = [&](const std::vector<std::string>& names, Eigen::MatrixXd* F) {
+    return DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
+                                setup.boundary_areas(), options.probe_integration, F, error);
+  };
   if (options.num_probe_loads > 0) {
     std::vector<std::string> names;
     for (int j = 1; j <= options.num_probe_loads; ++j) names.push_back("bump:" + std::to_string(j));
     Eigen::MatrixXd probes;
-    if (!DiscretizeNamedLoads(names, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                              setup.boundary_areas(), options.probe_integration, &probes, error))
-      return false;
+    if (!discretize_probes(names, &probes)) return false;
     if (options.balance_probes) probes = BalancedActingLoads(setup, probes);
     groups.push_back(
         {"probes", RestrictRows(setup.dofs(), probes), Eigen::VectorXd(), options.probe_share});
   }
   if (options.num_smooth_probe_loads > 0) {
     Eigen::MatrixXd smooth;
-    if (!DiscretizeNamedLoads(SmoothProbeLoadNames(options.num_smooth_probe_loads), setup.mesh(),
-                              setup.group(), setup.nodal_volumes(), setup.boundary_areas(),
-                              options.probe_integration, &smooth, error))
+    if (!discretize_probes(SmoothProbeLoadNames(options.num_smooth_probe_loads), &smooth))
       return false;
     groups.push_back({"smooth probe", RestrictRows(setup.dofs(), smooth), Eigen::VectorXd(),
                       options.smooth_probe_share});

@@ -403,6 +403,11 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   return true;
 }
 
+const std::vector<std::string>& SeededLoadFamilies() {
+  static const std::vector<std::string> families = {"random", "surface", "field", "bump", "tip"};
+  return families;
+}
+
 std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {
   const FixedSet fs = ComputeFixedSet(mesh, group);
   std::vector<std::string> names;

@@ -54,6 +54,10 @@ struct SymmetricLoad {
 // The named loads that are symmetric under `group` on `mesh` ("all" expands to these).
 std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryGroup& group);
 
+// The families whose loads are named FAMILY:SEED, each seed one load of the family: random,
+// surface, field, bump and tip.
+const std::vector<std::string>& SeededLoadFamilies();
+
 // The band loads band:0 ... band:8 that do not vanish under `group` on `mesh` (a group with a
 // mirror through its axis, such as a dihedral one, has no symmetric tangential field).
 std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group);
