@@ -63,6 +63,15 @@ bool ParseSeed(const std::string& text, unsigned* seed) {
   return true;
 }
 
+// True when name is FAMILY:... for a family of SeededLoadFamilies(), with *family = FAMILY.
+bool SeededFamily(const std::string& name, std::string* family) {
+  const size_t colon = name.find(':');
+  if (colon == std::string::npos) return false;
+  const std::vector<std::string>& families = SeededLoadFamilies();
+  *family = name.substr(0, colon);
+  return std::find(families.begin(), families.end(), *family) != families.end();
+}
+
 // 0 below 1 - extent of the largest distance from the fixed set, 1 at it, smooth in between.
 double EndsRamp(const FixedSet& fs, double extent, const Eigen::Vector3d& x) {
   const double d = (fs.normal_projector * (x - fs.centre)).norm() / fs.max_distance;
@@ -316,6 +325,7 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
   std::string end_load;  // down_ends, outward or spin, over the outer `extent` of the distance
   double extent = 0;
   if (ParseEndLoad(name, &end_load, &extent, error) && extent < 0) return false;
+  std::string family;  // of a seeded load, "random:SEED" and the like
   // gravity and the end loads are symmetric under some groups only, so they are checked below;
   // the other loads are symmetrized, symmetric by construction under a closed group
   // (ValidateSymmetryGroup), and checking them would cost |G|^2 evaluations per node.
@@ -344,42 +354,20 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
       const double ramp = EndsRamp(fs, extent, x);
       return ramp > 0 ? Eigen::Vector3d(ramp * tangent.normalized()) : Eigen::Vector3d::Zero();
     };
-  } else if (name.rfind("random:", 0) == 0) {
+  } else if (SeededFamily(name, &family)) {
     unsigned seed = 0;
-    if (!ParseSeed(name.substr(7), &seed)) {
-      *error = "load '" + name + "': expected random:SEED with SEED a non-negative integer";
+    if (!ParseSeed(name.substr(family.size() + 1), &seed)) {
+      *error = "load '" + name + "': expected " + family + ":SEED with SEED a non-negative integer";
       return false;
     }
-    load->density = RandomPolynomialLoad(mesh, group, seed);
-  } else if (name.rfind("surface:", 0) == 0) {
-    unsigned seed = 0;
-    if (!ParseSeed(name.substr(8), &seed)) {
-      *error = "load '" + name + "': expected surface:SEED with SEED a non-negative integer";
-      return false;
+    if (family == "field") {
+      load->density = RandomFieldLoad(mesh, group, seed);
+    } else if (family == "bump" || family == "tip") {
+      load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/family == "tip");
+    } else {  // random, and surface: the same polynomial, per boundary area
+      load->density = RandomPolynomialLoad(mesh, group, seed);
+      if (family == "surface") load->measure = LoadMeasure::kBoundaryArea;
     }
-    load->density = RandomPolynomialLoad(mesh, group, seed);
-    load->measure = LoadMeasure::kBoundaryArea;
-  } else if (name.rfind("field:", 0) == 0) {
-    unsigned seed = 0;
-    if (!ParseSeed(name.substr(6), &seed)) {
-      *error = "load '" + name + "': expected field:SEED with SEED a non-negative integer";
-      return false;
-    }
-    load->density = RandomFieldLoad(mesh, group, seed);
-  } else if (name.rfind("bump:", 0) == 0) {
-    unsigned seed = 0;
-    if (!ParseSeed(name.substr(5), &seed)) {
-      *error = "load '" + name + "': expected bump:SEED with SEED a non-negative integer";
-      return false;
-    }
-    load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/false);
-  } else if (name.rfind("tip:", 0) == 0) {
-    unsigned seed = 0;
-    if (!ParseSeed(name.substr(4), &seed)) {
-      *error = "load '" + name + "': expected tip:SEED with SEED a non-negative integer";
-      return false;
-    }
-    load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/true);
   } else if (name.rfind("band:", 0) == 0) {
     unsigned k = 0;
     if (!ParseSeed(name.substr(5), &k) || k >= 9) {

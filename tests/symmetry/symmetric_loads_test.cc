@@ -29,17 +29,23 @@ TEST(MakeSymmetricLoad, RejectsAnUnknownName) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
   EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "unknown load 'wind'"));
-  EXPECT_TRUE(HasText(LoadError("wind", mesh, mirror), "random:SEED, surface:SEED, field:SEED, bump:SEED"));
+  EXPECT_TRUE(
+      HasText(LoadError("wind", mesh, mirror), "random:SEED, surface:SEED, field:SEED, bump:SEED"));
   EXPECT_TRUE(HasText(LoadError("", mesh, mirror), "unknown load"));
   EXPECT_TRUE(HasText(LoadError("Gravity", mesh, mirror), "unknown load"));
 }
 
-TEST(MakeSymmetricLoad, RejectsARandomLoadWithoutAValidSeed) {
+TEST(MakeSymmetricLoad, RejectsASeededLoadWithoutAValidSeed) {
   const TetMesh mesh = testing::MirroredHalfBox();
   const Reflection mirror({0, 0, 0}, {1, 0, 0});
-  for (const std::string name :
-       {"random:", "random:x", "random:-1", "random:1.5", "random:1234567890"}) {
-    EXPECT_TRUE(HasText(LoadError(name, mesh, mirror), "random:SEED")) << name;
+  for (const std::string& family : SeededLoadFamilies()) {
+    for (const std::string seed : {"", "x", "-1", "1.5", "1234567890"}) {
+      const std::string name = family + ":" + seed;
+      EXPECT_TRUE(HasText(LoadError(name, mesh, mirror), "expected " + family + ":SEED")) << name;
+    }
+    SymmetricLoad load;
+    std::string error;
+    EXPECT_TRUE(MakeSymmetricLoad(family + ":7", mesh, mirror, &load, &error)) << error;
   }
 }
 
