@@ -53,7 +53,7 @@ DEFINE_double(probe_share, 1.0, "Share of the probe loads in F(1), relative to t
 DEFINE_int32(num_smooth_probe_loads, 10,
              "Random smooth symmetric loads trained beside the modes and bumps: this many "
              "random:2001... (quadratic polynomials) and as many field:2001... (random fields).");
-DEFINE_double(smooth_probe_share, 1.0,
+DEFINE_double(smooth_probe_share, 2.0,
               "Share of the smooth probe loads in F(1), relative to the modes.");
 DEFINE_string(probe_integration, "nodal",
               "How the probe bumps become nodal forces: nodal (lumped) or consistent (the "

@@ -70,7 +70,7 @@ struct StiffnessOptimizationOptions {
   // loads, these the global smooth ones (BUILD_NOTES.md, "Smooth probe loads and a wider
   // safeguard").
   int num_smooth_probe_loads = 10;
-  double smooth_probe_share = 1.0;
+  double smooth_probe_share = 2.0;
   // Guard loads, none of which may get more asymmetric than at s = 1: the hinge penalty of
   // AsymmetryEnergy::SetGuardLoads with weight guard_weight (0: their ratios are reported, not
   // enforced), entering the objective as guard_activation says. L-BFGS-B only: the trust
