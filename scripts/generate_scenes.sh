@@ -54,6 +54,7 @@ COMMITTED=(
   "yoke_refined_6k    yoke_refined     0.07"
   "star24_graded_12k  star24_graded    0.09"
   "fan_radial_6k      fan_radial       0.1"
+  "tripod_graded_6k   tripod_graded    0.05"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
