@@ -365,6 +365,8 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
     } else if (family == "bump" || family == "tip") {
       load->density = RandomBumpLoad(mesh, group, seed, /*tip=*/family == "tip");
     } else {  // random, and surface: the same polynomial, per boundary area
+      CHECK(family == "random" || family == "surface")
+          << "SeededLoadFamilies() names '" << family << "', which no branch here makes";
       load->density = RandomPolynomialLoad(mesh, group, seed);
       if (family == "surface") load->measure = LoadMeasure::kBoundaryArea;
     }
