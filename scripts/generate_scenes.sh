@@ -55,6 +55,7 @@ COMMITTED=(
   "star24_graded_12k  star24_graded    0.09"
   "fan_radial_6k      fan_radial       0.1"
   "tripod_graded_6k   tripod_graded    0.05"
+  "arch_graded_4k     arch_graded      0.06"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
