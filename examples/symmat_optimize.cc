@@ -271,11 +271,11 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->safeguard.num_validation_loads = FLAGS_validation_loads;
   options->safeguard.kinds.clear();
   std::stringstream kinds(FLAGS_validation_kinds);
-  const std::vector<std::string>& seeded = SeededLoadFamilies();
   for (std::string kind; std::getline(kinds, kind, ',');) {
-    if (std::find(seeded.begin(), seeded.end(), kind) == seeded.end()) {
+    if (!IsSeededLoadFamily(kind)) {
       std::string expected;
-      for (const std::string& family : seeded) expected += (expected.empty() ? "" : ", ") + family;
+      for (const std::string& family : SeededLoadFamilies())
+        expected += (expected.empty() ? "" : ", ") + family;
       return *error = "--validation_kinds: '" + kind + "' is not a load family with seeds (" +
                       expected + ", comma-separated)",
              false;

@@ -67,9 +67,8 @@ bool ParseSeed(const std::string& text, unsigned* seed) {
 bool SeededFamily(const std::string& name, std::string* family) {
   const size_t colon = name.find(':');
   if (colon == std::string::npos) return false;
-  const std::vector<std::string>& families = SeededLoadFamilies();
   *family = name.substr(0, colon);
-  return std::find(families.begin(), families.end(), *family) != families.end();
+  return IsSeededLoadFamily(*family);
 }
 
 // 0 below 1 - extent of the largest distance from the fixed set, 1 at it, smooth in between.
@@ -396,6 +395,11 @@ bool MakeSymmetricLoad(const std::string& name, const TetMesh& mesh, const Symme
 const std::vector<std::string>& SeededLoadFamilies() {
   static const std::vector<std::string> families = {"random", "surface", "field", "bump", "tip"};
   return families;
+}
+
+bool IsSeededLoadFamily(const std::string& family) {
+  const std::vector<std::string>& families = SeededLoadFamilies();
+  return std::find(families.begin(), families.end(), family) != families.end();
 }
 
 std::vector<std::string> BandLoadNames(const TetMesh& mesh, const SymmetryGroup& group) {

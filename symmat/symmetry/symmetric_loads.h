@@ -57,6 +57,8 @@ std::vector<std::string> SymmetricLoadNames(const TetMesh& mesh, const SymmetryG
 // The families whose loads are named FAMILY:SEED, each seed one load of the family: random,
 // surface, field, bump and tip.
 const std::vector<std::string>& SeededLoadFamilies();
+// True when family is one of SeededLoadFamilies().
+bool IsSeededLoadFamily(const std::string& family);
 
 // The band loads band:0 ... band:8 that do not vanish under `group` on `mesh` (a group with a
 // mirror through its axis, such as a dihedral one, has no symmetric tangential field).

@@ -46,7 +46,10 @@ TEST(MakeSymmetricLoad, RejectsASeededLoadWithoutAValidSeed) {
     SymmetricLoad load;
     std::string error;
     EXPECT_TRUE(MakeSymmetricLoad(family + ":7", mesh, mirror, &load, &error)) << error;
+    EXPECT_TRUE(IsSeededLoadFamily(family));
   }
+  for (const std::string other : {"band", "outward", "gravity", "", "random:"})
+    EXPECT_FALSE(IsSeededLoadFamily(other)) << other;
 }
 
 TEST(MakeSymmetricLoad, RejectsSpinForAReflection) {
