@@ -1,5 +1,8 @@
 #include "symmat/fem/sparse_cholesky.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <cholmod.h>
 #include <glog/logging.h>
 #include <omp.h>
@@ -35,35 +38,31 @@ class ScopedMessageSink {
 // build, whatever the machine has. On 2 cores those 4 threads cost more than they give: the
 // numeric factorization of a 12k-tet K takes 58 ms with them and 33 ms with one thread (100k
 // tets: 857 against 647 ms; BUILD_NOTES.md, "OpenMP inside CHOLMOD"). A num_threads clause
-// overrides nthreads-var, but with dyn-var true the runtime may give fewer threads, and libgomp
-// then caps them at nthreads-var: so for the duration of a CHOLMOD call this thread asks for
-// dynamic teams of at most one thread. Both settings are this thread's and are restored after.
+// overrides nthreads-var but not max-active-levels-var: with it at 0 no region of this thread
+// is active, so each gets a team of one, and the runtime decides that before it would read the
+// load average and the affinity mask (two system calls per region with dynamic teams, of which
+// a factorization opens about a thousand). The setting is this thread's (a per-task ICV in
+// libgomp) and is restored after.
 class ScopedSerialOpenMp {
  public:
-  ScopedSerialOpenMp() : dynamic_(omp_get_dynamic()), max_threads_(omp_get_max_threads()) {
-    omp_set_dynamic(1);
-    omp_set_num_threads(1);
+  ScopedSerialOpenMp() : max_active_levels_(omp_get_max_active_levels()) {
+    omp_set_max_active_levels(0);
   }
-  ~ScopedSerialOpenMp() {
-    omp_set_num_threads(max_threads_);
-    omp_set_dynamic(dynamic_);
-  }
+  ~ScopedSerialOpenMp() { omp_set_max_active_levels(max_active_levels_); }
 
  private:
-  int dynamic_, max_threads_;
+  int max_active_levels_;
 };
 
-// A view of the lower triangle of an Eigen matrix; CHOLMOD does not write to an input matrix.
-cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
-  CHECK_EQ(lower.rows(), lower.cols()) << "SparseCholesky needs a square matrix";
-  CHECK(lower.isCompressed()) << "SparseCholesky needs a compressed matrix";
+// A view of a lower triangle in compressed columns; CHOLMOD does not write to an input matrix.
+cholmod_sparse ViewLower(int n, const int* outer, const int* inner, const double* values) {
   cholmod_sparse A = {};
-  A.nrow = lower.rows();
-  A.ncol = lower.cols();
-  A.nzmax = lower.nonZeros();
-  A.p = const_cast<int*>(lower.outerIndexPtr());
-  A.i = const_cast<int*>(lower.innerIndexPtr());
-  A.x = const_cast<double*>(lower.valuePtr());
+  A.nrow = n;
+  A.ncol = n;
+  A.nzmax = outer[n];
+  A.p = const_cast<int*>(outer);
+  A.i = const_cast<int*>(inner);
+  A.x = const_cast<double*>(values);
   A.stype = -1;
   A.itype = CHOLMOD_INT;
   A.xtype = CHOLMOD_REAL;
@@ -71,6 +70,47 @@ cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
   A.sorted = 1;
   A.packed = 1;
   return A;
+}
+
+cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
+  CHECK_EQ(lower.rows(), lower.cols()) << "SparseCholesky needs a square matrix";
+  CHECK(lower.isCompressed()) << "SparseCholesky needs a compressed matrix";
+  return ViewLower(static_cast<int>(lower.rows()), lower.outerIndexPtr(), lower.innerIndexPtr(),
+                   lower.valuePtr());
+}
+
+// The lower triangle of P A P^T (row i of it is row perm[i] of A) in compressed columns with
+// sorted rows, and for each of its entries the index of the entry of lower it comes from.
+void PermuteLower(const Eigen::SparseMatrix<double>& lower, const std::vector<int>& perm,
+                  std::vector<int>* outer, std::vector<int>* inner, std::vector<int>* source) {
+  const int n = static_cast<int>(lower.rows());
+  std::vector<int> position(n);
+  for (int i = 0; i < n; ++i) position[perm[i]] = i;
+  struct Entry {
+    int col, row, source;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(lower.nonZeros());
+  for (int j = 0; j < n; ++j) {
+    for (int k = lower.outerIndexPtr()[j]; k < lower.outerIndexPtr()[j + 1]; ++k) {
+      const int i = lower.innerIndexPtr()[k];
+      if (i < j) continue;  // above the diagonal: not part of the lower triangle
+      const int a = position[i], b = position[j];
+      entries.push_back({std::min(a, b), std::max(a, b), k});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
+    return x.col != y.col ? x.col < y.col : x.row < y.row;
+  });
+  outer->assign(n + 1, 0);
+  inner->resize(entries.size());
+  source->resize(entries.size());
+  for (size_t k = 0; k < entries.size(); ++k) {
+    ++(*outer)[entries[k].col + 1];
+    (*inner)[k] = entries[k].row;
+    (*source)[k] = entries[k].source;
+  }
+  for (int j = 0; j < n; ++j) (*outer)[j + 1] += (*outer)[j];
 }
 
 // A view of columns [first, first + count) of B.
@@ -108,7 +148,16 @@ struct SparseCholesky::Impl {
     }
   };
   SolveBuffers buffers[2];
+  // Per half of Solve(): its right-hand sides in the factor's row order.
+  Eigen::MatrixXd permuted_rhs[2];
+  // The factor of P K P^T, analyzed in its natural order (see Analyze()); perm is P as a list
+  // (row i of the factor's matrix is row perm[i] of K), ordering the method that chose it.
   cholmod_factor* factor = nullptr;
+  std::vector<int> perm;
+  int ordering = -1;
+  // tril(P K P^T) in compressed columns: permuted_values[k] = K's value at source[k].
+  std::vector<int> permuted_outer, permuted_inner, source;
+  std::vector<double> permuted_values;
   int n = -1;
   int64_t nnz = -1;
   bool factorized = false;
@@ -162,17 +211,46 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
   ScopedSerialOpenMp serial;
   impl_->FreeFactor();
   impl_->n = -1;
+  cholmod_common& c = impl_->common;
+  // 1. The fill-reducing order, postordered, from an analysis of K as it is.
   cholmod_sparse A = ViewLower(lower);
-  impl_->factor = cholmod_analyze(&A, &impl_->common);
-  if (impl_->factor == nullptr || impl_->common.status < CHOLMOD_OK) {
+  cholmod_factor* ordered = cholmod_analyze(&A, &c);
+  if (ordered == nullptr || c.status < CHOLMOD_OK) {
+    *error = "symbolic analysis failed: " + impl_->messages;
+    if (ordered != nullptr) cholmod_free_factor(&ordered, &c);
+    return false;
+  }
+  const int n = static_cast<int>(lower.rows());
+  const int* perm = static_cast<const int*>(ordered->Perm);
+  impl_->perm.assign(perm, perm + n);
+  impl_->ordering = ordered->ordering;
+  cholmod_free_factor(&ordered, &c);
+  // 2. tril(P K P^T), analyzed in its natural order without a second postorder: the same
+  // elimination tree, supernodes and fill as step 1's. Factorize() then hands CHOLMOD a matrix
+  // it reads as it is; with K and the permutation, cholmod_factorize would form tril(P K P^T)
+  // by two transposes at every call (cholmod_factorize.c, supernodal case, stype < 0).
+  PermuteLower(lower, impl_->perm, &impl_->permuted_outer, &impl_->permuted_inner, &impl_->source);
+  impl_->permuted_values.assign(impl_->source.size(), 0.0);
+  const int nmethods = c.nmethods, method = c.method[0].ordering, postorder = c.postorder;
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_NATURAL;
+  c.postorder = 0;
+  cholmod_sparse PAP = ViewLower(n, impl_->permuted_outer.data(), impl_->permuted_inner.data(),
+                                 impl_->permuted_values.data());
+  impl_->factor = cholmod_analyze(&PAP, &c);
+  c.nmethods = nmethods;
+  c.method[0].ordering = method;
+  c.postorder = postorder;
+  if (impl_->factor == nullptr || c.status < CHOLMOD_OK) {
     *error = "symbolic analysis failed: " + impl_->messages;
     impl_->FreeFactor();
     return false;
   }
-  impl_->n = static_cast<int>(lower.rows());
+  CHECK_EQ(impl_->factor->ordering, CHOLMOD_NATURAL);
+  impl_->n = n;
   impl_->nnz = lower.nonZeros();
-  impl_->factor_nnz = static_cast<int64_t>(impl_->common.lnz);
-  impl_->factor_flops = impl_->common.fl;
+  impl_->factor_nnz = static_cast<int64_t>(c.lnz);
+  impl_->factor_flops = c.fl;
   return true;
 }
 
@@ -185,17 +263,21 @@ bool SparseCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::st
   ScopedMessageSink sink(&impl_->messages);
   ScopedSerialOpenMp serial;
   impl_->factorized = false;
-  cholmod_sparse A = ViewLower(lower);
-  const int ok = cholmod_factorize(&A, impl_->factor, &impl_->common);
+  const double* values = lower.valuePtr();
+  for (size_t k = 0; k < impl_->source.size(); ++k) {
+    impl_->permuted_values[k] = values[impl_->source[k]];
+  }
+  cholmod_sparse PAP = ViewLower(impl_->n, impl_->permuted_outer.data(),
+                                 impl_->permuted_inner.data(), impl_->permuted_values.data());
+  const int ok = cholmod_factorize(&PAP, impl_->factor, &impl_->common);
   const cholmod_factor* L = impl_->factor;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF || (ok && L->minor < L->n)) {
     const int column = static_cast<int>(L->minor);
-    const int* perm = static_cast<const int*>(L->Perm);
     *error = "matrix is not positive definite: the factorization broke down at column " +
              std::to_string(column) + " of " + std::to_string(impl_->n) +
              " in the fill-reducing order";
-    if (perm != nullptr && column < impl_->n) {
-      *error += " (input row/column " + std::to_string(perm[column]) + ")";
+    if (column < impl_->n) {
+      *error += " (input row/column " + std::to_string(impl_->perm[column]) + ")";
     }
     return false;
   }
@@ -228,16 +310,27 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
     const Eigen::Index first = part * B.cols() / parts, last = (part + 1) * B.cols() / parts;
     ScopedMessageSink sink(&messages[part]);
     ScopedSerialOpenMp serial;
-    cholmod_dense b = ViewColumns(B, first, last - first);
+    // The factor is of P K P^T: solve for P x with P b, as cholmod_solve would with P inside.
+    const std::vector<int>& perm = impl_->perm;
+    Eigen::MatrixXd& Pb = impl_->permuted_rhs[part];
+    Pb.resize(B.rows(), last - first);
+    for (Eigen::Index c = 0; c < Pb.cols(); ++c) {
+      const double* column = B.col(first + c).data();
+      double* permuted = Pb.col(c).data();
+      for (Eigen::Index i = 0; i < B.rows(); ++i) permuted[i] = column[perm[i]];
+    }
+    cholmod_dense b = ViewColumns(Pb, 0, last - first);
     Impl::SolveBuffers& buffers = impl_->buffers[part];
     ok[part] = cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &buffers.x, nullptr,
                               &buffers.y, &buffers.e, commons[part]) &&
                commons[part]->status >= CHOLMOD_OK;
     if (ok[part]) {
       const cholmod_dense& x = *buffers.x;
-      X->middleCols(first, last - first) =
-          Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-              static_cast<const double*>(x.x), B.rows(), last - first, Eigen::OuterStride<>(x.d));
+      for (Eigen::Index c = 0; c < last - first; ++c) {
+        const double* permuted = static_cast<const double*>(x.x) + c * x.d;
+        double* column = X->col(first + c).data();
+        for (Eigen::Index i = 0; i < B.rows(); ++i) column[perm[i]] = permuted[i];
+      }
     }
   }
   for (int part = 0; part < parts; ++part) {
@@ -262,7 +355,7 @@ int64_t SparseCholesky::factor_nnz() const { return impl_->factor_nnz; }
 double SparseCholesky::factor_flops() const { return impl_->factor_flops; }
 std::string SparseCholesky::ordering() const {
   if (impl_->factor == nullptr) return "none";
-  switch (impl_->factor->ordering) {
+  switch (impl_->ordering) {
     case CHOLMOD_NATURAL:
       return "natural";
     case CHOLMOD_GIVEN:

@@ -9,10 +9,14 @@
 // tets, with 1.2-2.4x more fill and flops), supernodal forced, supernode merging nrelax =
 // 16, 64, 128. The speed depends on the BLAS that libcholmod resolves to (OpenBLAS expected).
 //
-// The matrix is read in place (a cholmod_sparse view of the Eigen arrays, int indices, no copy);
-// only its lower triangle is used. CHOLMOD prints nothing: its errors and warnings are collected
-// and returned in the error string. Each instance has its own cholmod_common; an instance is not
-// thread-safe (Solve() updates CHOLMOD's workspace), use one per thread.
+// Analyze() keeps the pattern of tril(P K P^T) for the fill-reducing P it found and factors that
+// matrix in its natural order; Factorize() copies K's values into it (one pass over nnz(K)) and
+// Solve() permutes the right-hand sides and solutions. Handed K and P, cholmod_factorize would
+// build tril(P K P^T) by two transposes at every call (BUILD_NOTES.md, "OpenMP inside CHOLMOD",
+// for what this and CHOLMOD's serial OpenMP regions save). Only the lower triangle of K is used.
+// CHOLMOD prints nothing: its errors and warnings are collected and returned in the error
+// string. Each instance has its own cholmod_common; an instance is not thread-safe (Solve()
+// updates CHOLMOD's workspace), use one per thread.
 #ifndef SYMMAT_FEM_SPARSE_CHOLESKY_H_
 #define SYMMAT_FEM_SPARSE_CHOLESKY_H_
 

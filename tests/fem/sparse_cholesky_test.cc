@@ -75,11 +75,13 @@ TEST(SparseCholesky, SupernodalMetisSolvesManyRightHandSidesLikeDenseLLT) {
 
 TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
   // Each call runs CHOLMOD's own OpenMP regions on one thread (sparse_cholesky.cc) and then
-  // gives the caller back its dynamic-teams setting and thread count.
+  // gives the caller back its nesting limit, dynamic-teams setting and thread count.
   const SmallProblem problem = MakeSmallProblem(5);
   const int dynamic = omp_get_dynamic(), max_threads = omp_get_max_threads();
+  const int max_active_levels = omp_get_max_active_levels();
   omp_set_dynamic(0);
   omp_set_num_threads(3);
+  omp_set_max_active_levels(2);
   SparseCholesky cholesky;
   std::string error;
   ASSERT_TRUE(cholesky.Analyze(problem.K, &error)) << error;
@@ -88,6 +90,7 @@ TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
   ASSERT_TRUE(cholesky.Solve(Eigen::MatrixXd::Ones(problem.K.rows(), 2), &X, &error)) << error;
   EXPECT_EQ(omp_get_dynamic(), 0);
   EXPECT_EQ(omp_get_max_threads(), 3);
+  EXPECT_EQ(omp_get_max_active_levels(), 2);
   int team = 0;
 #pragma omp parallel
   {
@@ -97,6 +100,7 @@ TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
   EXPECT_EQ(team, 3);
   omp_set_num_threads(max_threads);
   omp_set_dynamic(dynamic);
+  omp_set_max_active_levels(max_active_levels);
 }
 
 TEST(SparseCholesky, ManyRightHandSidesGiveTheSameResultOnOneThreadOrTwo) {
@@ -217,7 +221,10 @@ TEST(SparseCholesky, AnIndefiniteMatrixIsReportedNotFactorized) {
     EXPECT_FALSE(cholesky.Factorize(problem.K, &error));
     EXPECT_FALSE(cholesky.is_factorized());
     EXPECT_NE(error.find("not positive definite"), std::string::npos) << error;
-    EXPECT_NE(error.find("column"), std::string::npos) << error;
+    // The pivots before the negated entry's place in the fill-reducing order are those of the
+    // positive definite matrix, so the breakdown is there, and the message names its input row.
+    EXPECT_NE(error.find("(input row/column " + std::to_string(column) + ")"), std::string::npos)
+        << error;
 
     // A later factorization of a good matrix with the same pattern succeeds.
     problem.K.coeffRef(column, column) = -problem.K.coeff(column, column);
