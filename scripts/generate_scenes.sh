@@ -56,6 +56,7 @@ COMMITTED=(
   "fan_radial_6k      fan_radial       0.1"
   "tripod_graded_6k   tripod_graded    0.05"
   "arch_graded_4k     arch_graded      0.06"
+  "impeller7_graded_6k impeller7_graded 0.11"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,
