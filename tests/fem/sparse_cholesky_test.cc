@@ -73,6 +73,31 @@ TEST(SparseCholesky, SupernodalMetisSolvesManyRightHandSidesLikeDenseLLT) {
   ExpectSolvesLikeDenseLLT(SparseCholesky::Options());
 }
 
+TEST(SparseCholesky, IgnoresEntriesAboveTheDiagonal) {
+  // Analyze() keeps its own permuted lower triangle; what the input holds above the diagonal,
+  // here the full symmetric matrix with its upper half scaled, must not reach it.
+  const SmallProblem problem = MakeSmallProblem(4);
+  Eigen::SparseMatrix<double> full =
+      Eigen::SparseMatrix<double>(problem.K.selfadjointView<Eigen::Lower>());
+  for (int j = 0; j < full.outerSize(); ++j) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(full, j); it; ++it) {
+      if (it.row() < it.col()) it.valueRef() *= 3.0;
+    }
+  }
+  std::srand(10);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(problem.K.rows(), 3);
+  SparseCholesky lower_only, with_upper;
+  std::string error;
+  Eigen::MatrixXd X_lower, X_full;
+  ASSERT_TRUE(lower_only.Analyze(problem.K, &error)) << error;
+  ASSERT_TRUE(lower_only.Factorize(problem.K, &error)) << error;
+  ASSERT_TRUE(lower_only.Solve(B, &X_lower, &error)) << error;
+  ASSERT_TRUE(with_upper.Analyze(full, &error)) << error;
+  ASSERT_TRUE(with_upper.Factorize(full, &error)) << error;
+  ASSERT_TRUE(with_upper.Solve(B, &X_full, &error)) << error;
+  EXPECT_LT(RelativeError(X_full, X_lower), 1e-12);
+}
+
 TEST(SparseCholesky, KeepsTheCallersOpenMpSettings) {
   // Each call runs CHOLMOD's own OpenMP regions on one thread (sparse_cholesky.cc) and then
   // gives the caller back its nesting limit, dynamic-teams setting and thread count.
