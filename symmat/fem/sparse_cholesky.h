@@ -47,8 +47,10 @@ class SparseCholesky {
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   // Symbolic analysis of the pattern of lower (n x n, compressed, column-major; entries above
-  // the diagonal are ignored). Discards any previous factorization. Returns false with *error
-  // if CHOLMOD fails (out of memory, ordering not available).
+  // the diagonal are ignored): the fill-reducing order P from a CHOLMOD analysis of K, then the
+  // symbolic factorization of tril(P K P^T) in its natural order. Discards any previous
+  // factorization. Returns false with *error if CHOLMOD fails (out of memory, ordering not
+  // available).
   bool Analyze(const Eigen::SparseMatrix<double>& lower, std::string* error);
 
   // Numeric factorization of lower, which must have the analyzed pattern. Returns false with
