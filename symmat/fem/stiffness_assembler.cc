@@ -42,6 +42,15 @@ StiffnessAssembler::StiffnessAssembler(const TetMesh& mesh, const DofMap& dofs,
   for (int e = 0; e < num_tets; ++e) {
     element_stiffness_[e] = ElementStiffness(TetCorners(mesh, e), youngs_modulus, poisson_ratio);
   }
+  lower_entries_.resize(static_cast<size_t>(num_tets) * kLocalEntries);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < num_tets; ++e) {
+    for (int l = 0; l < kLocalEntries; ++l) {
+      const LocalEntry& entry = LocalEntries()[l];
+      lower_entries_[static_cast<size_t>(e) * kLocalEntries + l] =
+          element_stiffness_[e](entry.p, entry.q);
+    }
+  }
 
   // Free dofs of every tet in local order (-1 where fixed).
   std::vector<std::array<int, 12>> element_dofs(num_tets);
@@ -122,12 +131,10 @@ void StiffnessAssembler::Assemble(const Eigen::VectorXd& s, Eigen::SparseMatrix<
   }
   for (int e = 0; e < num_tets(); ++e) {
     const double s_e = s[e];
-    const Eigen::Matrix<double, 12, 12>& K_e = element_stiffness_[e];
+    const double* K_e = &lower_entries_[static_cast<size_t>(e) * kLocalEntries];
     const std::array<int, kLocalEntries>& scatter = scatter_[e];
     for (int l = 0; l < kLocalEntries; ++l) {
-      if (scatter[l] < 0) continue;
-      const LocalEntry& entry = LocalEntries()[l];
-      values[scatter[l]] += s_e * K_e(entry.p, entry.q);
+      if (scatter[l] >= 0) values[scatter[l]] += s_e * K_e[l];
     }
   }
 }

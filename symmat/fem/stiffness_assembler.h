@@ -2,15 +2,17 @@
 // restricted to the free dofs of a DofMap, for an optimizer that re-assembles it at every
 // iterate s while the sparsity pattern never changes.
 //
-// The element matrices K_e are computed once, in parallel, and kept (144 doubles per tet). The
-// first Assemble() sets the pattern of K; later calls recognise the pattern and only overwrite
-// the values through a scatter map precomputed per element (for each local entry, its index
-// in valuePtr()), in O(nnz(K) + 78 #T) time. K is stored as its LOWER triangle (row >= col in
-// free numbering), column-major and compressed, which is what SparseCholesky takes; every
-// column holds its diagonal entry first. Accumulation is serial in element order, so equal
-// inputs give bit-identical values. Measured (benchmarks/bm_fem.cc, 2 cores): 0.06 / 0.37 /
-// 3.3 ms at 1k / 5k / 20k tets, against 3 / 24 / 220 ms for the numeric factorization, so a
-// parallel accumulation is not worth its complexity. Memory: about 1.5 kB per tet.
+// The element matrices K_e are computed once, in parallel, and kept (144 doubles per tet, for
+// element_stiffness(), and their 78 lower-triangular entries packed, which is all Assemble()
+// reads). The first Assemble() sets the pattern of K; later calls recognise the pattern and
+// only overwrite the values through a scatter map precomputed per element (for each local
+// entry, its index in valuePtr()), in O(nnz(K) + 78 #T) time. K is stored as its LOWER triangle
+// (row >= col in free numbering), column-major and compressed, which is what SparseCholesky
+// takes; every column holds its diagonal entry first. Accumulation is serial in element order,
+// so equal inputs give bit-identical values. Assembly streams memory: reading the packed entries
+// instead of the full K_e made it 1.4x faster at 12k tets and 1.5-2x at 96k (0.74 and 10-11 ms,
+// `bm_fem`), a 500-iteration run 3-4% shorter; a parallel sum over the nonzeros was slower
+// (BUILD_NOTES.md, "OpenMP inside CHOLMOD"). Memory: about 2.1 kB per tet.
 #ifndef SYMMAT_FEM_STIFFNESS_ASSEMBLER_H_
 #define SYMMAT_FEM_STIFFNESS_ASSEMBLER_H_
 
@@ -72,6 +74,9 @@ class StiffnessAssembler {
   DofMap dofs_;
   double youngs_modulus_, poisson_ratio_;
   std::vector<Eigen::Matrix<double, 12, 12>> element_stiffness_;
+  // The same K_e, only their 78 lower-triangular entries in local-entry order, one tet after the
+  // other: what Assemble() reads, half the memory traffic of the full matrices.
+  std::vector<double> lower_entries_;
   // Pattern of the lower-triangular K in compressed column form.
   std::vector<int> pattern_outer_;
   std::vector<int> pattern_inner_;
