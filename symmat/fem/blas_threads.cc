@@ -16,4 +16,10 @@ bool SetBlasThreads(int num_threads) {
   return true;
 }
 
+int BlasThreads() {
+  using GetThreads = int (*)();
+  auto get_threads = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  return get_threads == nullptr ? 0 : get_threads();
+}
+
 }  // namespace symmat

@@ -16,6 +16,10 @@ namespace symmat {
 // BLAS without thread control (reference BLAS, ATLAS). num_threads must be at least 1.
 bool SetBlasThreads(int num_threads);
 
+// The number of threads of that BLAS (OpenBLAS: openblas_get_num_threads), or 0 for a BLAS
+// without thread control.
+int BlasThreads();
+
 }  // namespace symmat
 
 #endif  // SYMMAT_FEM_BLAS_THREADS_H_

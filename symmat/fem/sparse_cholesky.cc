@@ -7,127 +7,24 @@
 #include <glog/logging.h>
 #include <omp.h>
 
+#include "symmat/fem/supernode_tree_split.h"
+#include "symmat/internal/cholmod_support.h"
+#include "symmat/internal/two_part_cholesky.h"
+
 namespace symmat {
 namespace {
 
-// CHOLMOD's error handler has no user pointer: messages go to the sink of the current thread,
-// which each SparseCholesky call installs for its duration.
-thread_local std::string* t_cholmod_messages = nullptr;
-
-void RecordCholmodMessage(int status, const char* file, int line, const char* message) {
-  if (t_cholmod_messages == nullptr) return;
-  if (!t_cholmod_messages->empty()) *t_cholmod_messages += "; ";
-  *t_cholmod_messages += std::string("CHOLMOD ") + (status < 0 ? "error " : "warning ") +
-                         std::to_string(status) + " (" + file + ":" + std::to_string(line) +
-                         "): " + message;
-}
-
-class ScopedMessageSink {
- public:
-  explicit ScopedMessageSink(std::string* sink) : previous_(t_cholmod_messages) {
-    sink->clear();
-    t_cholmod_messages = sink;
-  }
-  ~ScopedMessageSink() { t_cholmod_messages = previous_; }
-
- private:
-  std::string* previous_;
-};
-
-// CHOLMOD 3 opens OpenMP regions with num_threads(CHOLMOD_OMP_NUM_THREADS), 4 in Debian's
-// build, whatever the machine has. On 2 cores those 4 threads cost more than they give: the
-// numeric factorization of a 12k-tet K takes 58 ms with them and 33 ms with one thread (100k
-// tets: 857 against 647 ms; BUILD_NOTES.md, "OpenMP inside CHOLMOD"). A num_threads clause
-// overrides nthreads-var but not max-active-levels-var: with it at 0 no region of this thread
-// is active, so each gets a team of one, and the runtime decides that before it would read the
-// load average and the affinity mask (two system calls per region with dynamic teams, of which
-// a factorization opens about a thousand). The setting is this thread's (a per-task ICV in
-// libgomp) and is restored after.
-class ScopedSerialOpenMp {
- public:
-  ScopedSerialOpenMp() : max_active_levels_(omp_get_max_active_levels()) {
-    omp_set_max_active_levels(0);
-  }
-  ~ScopedSerialOpenMp() { omp_set_max_active_levels(max_active_levels_); }
-
- private:
-  int max_active_levels_;
-};
-
-// A view of a lower triangle in compressed columns; CHOLMOD does not write to an input matrix.
-cholmod_sparse ViewLower(int n, const int* outer, const int* inner, const double* values) {
-  cholmod_sparse A = {};
-  A.nrow = n;
-  A.ncol = n;
-  A.nzmax = outer[n];
-  A.p = const_cast<int*>(outer);
-  A.i = const_cast<int*>(inner);
-  A.x = const_cast<double*>(values);
-  A.stype = -1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_REAL;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  return A;
-}
-
-cholmod_sparse ViewLower(const Eigen::SparseMatrix<double>& lower) {
-  CHECK_EQ(lower.rows(), lower.cols()) << "SparseCholesky needs a square matrix";
-  CHECK(lower.isCompressed()) << "SparseCholesky needs a compressed matrix";
-  return ViewLower(static_cast<int>(lower.rows()), lower.outerIndexPtr(), lower.innerIndexPtr(),
-                   lower.valuePtr());
-}
-
-// The lower triangle of P A P^T (row i of it is row perm[i] of A) in compressed columns with
-// sorted rows, and for each of its entries the index of the entry of lower it comes from.
-void PermuteLower(const Eigen::SparseMatrix<double>& lower, const std::vector<int>& perm,
-                  std::vector<int>* outer, std::vector<int>* inner, std::vector<int>* source) {
-  const int n = static_cast<int>(lower.rows());
-  std::vector<int> position(n);
-  for (int i = 0; i < n; ++i) position[perm[i]] = i;
-  struct Entry {
-    int col, row, source;
-  };
-  std::vector<Entry> entries;
-  entries.reserve(lower.nonZeros());
-  for (int j = 0; j < n; ++j) {
-    for (int k = lower.outerIndexPtr()[j]; k < lower.outerIndexPtr()[j + 1]; ++k) {
-      const int i = lower.innerIndexPtr()[k];
-      if (i < j) continue;  // above the diagonal: not part of the lower triangle
-      const int a = position[i], b = position[j];
-      entries.push_back({std::min(a, b), std::max(a, b), k});
-    }
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
-    return x.col != y.col ? x.col < y.col : x.row < y.row;
-  });
-  outer->assign(n + 1, 0);
-  inner->resize(entries.size());
-  source->resize(entries.size());
-  for (size_t k = 0; k < entries.size(); ++k) {
-    ++(*outer)[entries[k].col + 1];
-    (*inner)[k] = entries[k].row;
-    (*source)[k] = entries[k].source;
-  }
-  for (int j = 0; j < n; ++j) (*outer)[j + 1] += (*outer)[j];
-}
-
-// A view of columns [first, first + count) of B.
-cholmod_dense ViewColumns(const Eigen::MatrixXd& B, Eigen::Index first, Eigen::Index count) {
-  cholmod_dense D = {};
-  D.nrow = B.rows();
-  D.ncol = count;
-  D.nzmax = B.rows() * count;
-  D.d = B.rows();
-  D.x = const_cast<double*>(B.data() + B.rows() * first);
-  D.xtype = CHOLMOD_REAL;
-  D.dtype = CHOLMOD_DOUBLE;
-  return D;
-}
+using internal::ScopedMessageSink;
+using internal::ScopedSerialOpenMp;
+using internal::ViewColumns;
+using internal::ViewLower;
 
 // Solve() splits its right-hand sides in two halves from twice this many on.
 constexpr Eigen::Index kMinColumnsPerPart = 8;
+
+// A split into two parts is taken when its modeled time is at most this share of the serial
+// factorization's (SplitSupernodeTree).
+constexpr double kMaxTwoPartTimeRatio = 0.8;
 
 }  // namespace
 
@@ -165,9 +62,13 @@ struct SparseCholesky::Impl {
   double factor_flops = 0.0;
   // Messages CHOLMOD reported during the current call.
   std::string messages;
+  // Set instead of factor where the elimination tree splits in two parts.
+  std::unique_ptr<TwoPartCholesky> two_parts;
+  Options options;
 
   void FreeFactor() {
     if (factor != nullptr) cholmod_free_factor(&factor, &common);
+    two_parts.reset();
     factorized = false;
   }
 };
@@ -175,10 +76,11 @@ struct SparseCholesky::Impl {
 SparseCholesky::SparseCholesky() : SparseCholesky(Options()) {}
 
 SparseCholesky::SparseCholesky(const Options& options) : impl_(new Impl) {
+  impl_->options = options;
   cholmod_common& c = impl_->common;
   cholmod_start(&c);
   c.print = 0;
-  c.error_handler = RecordCholmodMessage;
+  c.error_handler = internal::RecordCholmodMessage;
   c.supernodal = options.supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
   // LL' also for simplicial factors, so that an indefinite matrix is always detected.
   c.final_ll = 1;
@@ -194,7 +96,7 @@ SparseCholesky::SparseCholesky(const Options& options) : impl_(new Impl) {
   }
   cholmod_start(&impl_->solve_common);
   impl_->solve_common.print = 0;
-  impl_->solve_common.error_handler = RecordCholmodMessage;
+  impl_->solve_common.error_handler = internal::RecordCholmodMessage;
 }
 
 SparseCholesky::~SparseCholesky() {
@@ -224,12 +126,36 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
   const int* perm = static_cast<const int*>(ordered->Perm);
   impl_->perm.assign(perm, perm + n);
   impl_->ordering = ordered->ordering;
+  std::vector<int> part_of_position;
+  if (impl_->options.two_parts && ordered->is_super &&
+      c.fl >= impl_->options.min_flops_for_two_parts) {
+    const SupernodeTreeSplit split =
+        SplitSupernodeTree(internal::SupernodeTreeOf(*ordered), kMaxTwoPartTimeRatio);
+    if (!split.part.empty()) {
+      part_of_position.resize(n);
+      const int* super = static_cast<const int*>(ordered->super);
+      for (size_t q = 0; q < split.part.size(); ++q) {
+        for (int j = super[q]; j < super[q + 1]; ++j) part_of_position[j] = split.part[q];
+      }
+    }
+  }
   cholmod_free_factor(&ordered, &c);
+  if (!part_of_position.empty()) {
+    impl_->two_parts = TwoPartCholesky::Analyze(lower, impl_->perm, part_of_position,
+                                                impl_->options.nrelax, error);
+    if (impl_->two_parts == nullptr) return false;
+    impl_->n = n;
+    impl_->nnz = lower.nonZeros();
+    impl_->factor_nnz = impl_->two_parts->factor_nnz();
+    impl_->factor_flops = impl_->two_parts->factor_flops();
+    return true;
+  }
   // 2. tril(P K P^T), analyzed in its natural order without a second postorder: the same
   // elimination tree, supernodes and fill as step 1's. Factorize() then hands CHOLMOD a matrix
   // it reads as it is; with K and the permutation, cholmod_factorize would form tril(P K P^T)
   // by two transposes at every call (cholmod_factorize.c, supernodal case, stype < 0).
-  PermuteLower(lower, impl_->perm, &impl_->permuted_outer, &impl_->permuted_inner, &impl_->source);
+  internal::LowerOfSubmatrix(lower, impl_->perm, &impl_->permuted_outer, &impl_->permuted_inner,
+                             &impl_->source);
   impl_->permuted_values.assign(impl_->source.size(), 0.0);
   const int nmethods = c.nmethods, method = c.method[0].ordering, postorder = c.postorder;
   c.nmethods = 1;
@@ -256,13 +182,18 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
 
 bool SparseCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error) {
   CHECK(error != nullptr);
-  CHECK(impl_->factor != nullptr) << "Factorize() before a successful Analyze()";
+  CHECK(impl_->factor != nullptr || impl_->two_parts != nullptr)
+      << "Factorize() before a successful Analyze()";
   CHECK_EQ(lower.rows(), impl_->n) << "Factorize() with a pattern other than the analyzed one";
   CHECK_EQ(lower.nonZeros(), impl_->nnz)
       << "Factorize() with a pattern other than the analyzed one";
+  impl_->factorized = false;
+  if (impl_->two_parts != nullptr) {
+    impl_->factorized = impl_->two_parts->Factorize(lower, error);
+    return impl_->factorized;
+  }
   ScopedMessageSink sink(&impl_->messages);
   ScopedSerialOpenMp serial;
-  impl_->factorized = false;
   const double* values = lower.valuePtr();
   for (size_t k = 0; k < impl_->source.size(); ++k) {
     impl_->permuted_values[k] = values[impl_->source[k]];
@@ -294,6 +225,7 @@ bool SparseCholesky::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::st
   CHECK(error != nullptr);
   CHECK(impl_->factorized) << "Solve() without a successful Factorize()";
   CHECK_EQ(B.rows(), impl_->n);
+  if (impl_->two_parts != nullptr) return impl_->two_parts->Solve(B, X, error);
   X->resize(B.rows(), B.cols());
   if (B.cols() == 0) return true;
   // The columns are independent: two halves, each solved with its own CHOLMOD workspace on the
@@ -353,8 +285,9 @@ bool SparseCholesky::SolveInPlace(Eigen::MatrixXd* BX, std::string* error) const
 int SparseCholesky::num_rows() const { return impl_->n; }
 int64_t SparseCholesky::factor_nnz() const { return impl_->factor_nnz; }
 double SparseCholesky::factor_flops() const { return impl_->factor_flops; }
+bool SparseCholesky::factors_in_two_parts() const { return impl_->two_parts != nullptr; }
 std::string SparseCholesky::ordering() const {
-  if (impl_->factor == nullptr) return "none";
+  if (impl_->factor == nullptr && impl_->two_parts == nullptr) return "none";
   switch (impl_->ordering) {
     case CHOLMOD_NATURAL:
       return "natural";

@@ -14,6 +14,11 @@
 // Solve() permutes the right-hand sides and solutions. Handed K and P, cholmod_factorize would
 // build tril(P K P^T) by two transposes at every call (BUILD_NOTES.md, "OpenMP inside CHOLMOD",
 // for what this and CHOLMOD's serial OpenMP regions save). Only the lower triangle of K is used.
+// Where the elimination tree of that order splits below a small top set into two parts of
+// similar work (most meshes of parts with a narrow middle or several arms; a part clamped in the
+// middle falls apart into two), Analyze() hands the matrix to TwoPartCholesky instead, which
+// factors and solves the two parts on two threads at once (BUILD_NOTES.md, "A factorization in
+// two parts": 1.6-1.9x faster factorizations at 12k tets).
 // CHOLMOD prints nothing: its errors and warnings are collected and returned in the error
 // string. Each instance has its own cholmod_common; an instance is not thread-safe (Solve()
 // updates CHOLMOD's workspace), use one per thread.
@@ -38,6 +43,12 @@ class SparseCholesky {
     bool supernodal = true;
     // CHOLMOD's Common->nrelax: supernode sizes below which supernodes are merged.
     std::array<int, 3> nrelax = {16, 64, 128};
+    // Where the elimination tree of the supernodal METIS factorization splits below a small top
+    // set, and the split is modeled to save at least a fifth of the time, factor and solve its
+    // two parts on two threads at once (TwoPartCholesky; BUILD_NOTES.md, "A factorization in two
+    // parts"), for factorizations of at least min_flops_for_two_parts (CHOLMOD's count).
+    bool two_parts = true;
+    double min_flops_for_two_parts = 1e6;
   };
 
   SparseCholesky();
@@ -58,9 +69,10 @@ class SparseCholesky {
   // instance then holds no usable factorization until a later Factorize() succeeds.
   bool Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error);
 
-  // X = K^{-1} B for n x k right-hand sides. From 16 columns on, the two halves of B are solved
-  // on two threads (or one after the other when only one is available, with the same result).
-  // Needs a successful Factorize().
+  // X = K^{-1} B for n x k right-hand sides. In two parts, each part's forward and backward
+  // solves run on a thread of their own; in one, from 16 columns on, the two halves of B do. With
+  // one thread available they run one after the other, with the same result. Needs a successful
+  // Factorize().
   bool Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X, std::string* error) const;
 
   // BX <- K^{-1} BX.
@@ -74,6 +86,8 @@ class SparseCholesky {
   // The fill-reducing ordering the analysis used: "METIS", "AMD", "NESDIS", "natural", ...
   // ("none" before Analyze()).
   std::string ordering() const;
+  // Whether Analyze() chose the factorization in two parts.
+  bool factors_in_two_parts() const;
   // Whether the last Factorize() succeeded.
   bool is_factorized() const;
 

@@ -13,7 +13,10 @@ namespace {
 // order of third_party/dependencies.cmake must make CHOLMOD's dgemm_ come from it, not from the
 // ATLAS libf77blas that libceres brings along (2x slower here, BUILD_NOTES.md "BLAS").
 TEST(BlasThreadsTest, TheProcessBlasIsOpenBlasAndTakesAThreadCount) {
+  EXPECT_TRUE(SetBlasThreads(2));
+  EXPECT_EQ(BlasThreads(), 2);
   EXPECT_TRUE(SetBlasThreads(1));
+  EXPECT_EQ(BlasThreads(), 1);
   void* dgemm = dlsym(RTLD_DEFAULT, "dgemm_");
   ASSERT_NE(dgemm, nullptr);
   Dl_info info;

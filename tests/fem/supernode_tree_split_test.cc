@@ -1,0 +1,81 @@
+#include "symmat/fem/supernode_tree_split.h"
+
+#include <gtest/gtest.h>
+
+namespace symmat {
+namespace {
+
+constexpr int kTop = SupernodeTreeSplit::kTop;
+
+// Two subtrees of two supernodes each under a root of one column:
+//   0 -> 1 -> 4 <- 3 <- 2
+SupernodeTree TwoBranches(double left, double right) {
+  SupernodeTree tree;
+  tree.parent = {1, 4, 3, 4, -1};
+  tree.columns = {3, 3, 3, 3, 1};
+  tree.flops = {left, left, right, right, 1.0};
+  return tree;
+}
+
+TEST(SplitSupernodeTree, PutsTwoEqualBranchesInTwoPartsBelowTheirRoot) {
+  const SupernodeTreeSplit split = SplitSupernodeTree(TwoBranches(100, 100), 0.8);
+  ASSERT_EQ(split.part.size(), 5u);
+  EXPECT_EQ(split.part[4], kTop);
+  EXPECT_EQ(split.part[0], split.part[1]);
+  EXPECT_EQ(split.part[2], split.part[3]);
+  EXPECT_NE(split.part[0], split.part[2]);
+  // 2 top + max(part) + t^3 = 2 + 200 + 1 over 401.
+  EXPECT_NEAR(split.modeled_time_ratio, 203.0 / 401.0, 1e-12);
+}
+
+TEST(SplitSupernodeTree, SplitsTwoRootsWithoutATop) {
+  SupernodeTree tree;
+  tree.parent = {1, -1, 3, -1};
+  tree.columns = {4, 4, 4, 4};
+  tree.flops = {10, 10, 10, 10};
+  const SupernodeTreeSplit split = SplitSupernodeTree(tree, 0.8);
+  ASSERT_EQ(split.part.size(), 4u);
+  EXPECT_EQ(split.part[0], split.part[1]);
+  EXPECT_EQ(split.part[2], split.part[3]);
+  EXPECT_NE(split.part[0], split.part[2]);
+  EXPECT_NE(split.part[0], kTop);
+  EXPECT_NEAR(split.modeled_time_ratio, 0.5, 1e-12);
+}
+
+TEST(SplitSupernodeTree, DoesNotSplitAChainOrALopsidedTree) {
+  SupernodeTree chain;
+  chain.parent = {1, 2, 3, -1};
+  chain.columns = {2, 2, 2, 2};
+  chain.flops = {5, 5, 5, 5};
+  EXPECT_TRUE(SplitSupernodeTree(chain, 0.8).part.empty());
+  EXPECT_EQ(SplitSupernodeTree(chain, 0.8).modeled_time_ratio, 1.0);
+  // One branch with 9 times the work of the other: at best (2 + 900 + 1) / 1001 > 0.8.
+  EXPECT_TRUE(SplitSupernodeTree(TwoBranches(450, 50), 0.8).part.empty());
+}
+
+TEST(SplitSupernodeTree, DoesNotSplitBelowAWideTop) {
+  // A top of 10 columns costs 10^3 in the model, more than the branches save.
+  SupernodeTree tree = TwoBranches(100, 100);
+  tree.columns[4] = 10;
+  EXPECT_TRUE(SplitSupernodeTree(tree, 0.8).part.empty());
+}
+
+TEST(SplitSupernodeTree, CutsThroughAChainAboveTheFork) {
+  // 0 -> 2 <- 1, 2 -> 3: the top is the chain {3, 2}, the parts are 0 and 1.
+  SupernodeTree tree;
+  tree.parent = {2, 2, 3, -1};
+  tree.columns = {1, 1, 1, 1};
+  tree.flops = {100, 100, 1, 1};
+  const SupernodeTreeSplit split = SplitSupernodeTree(tree, 0.8);
+  ASSERT_EQ(split.part.size(), 4u);
+  EXPECT_EQ(split.part[3], kTop);
+  EXPECT_EQ(split.part[2], kTop);
+  EXPECT_NE(split.part[0], split.part[1]);
+  EXPECT_NE(split.part[0], kTop);
+  EXPECT_NE(split.part[1], kTop);
+  // 2 * 2 + 100 + 2^3 over 202.
+  EXPECT_NEAR(split.modeled_time_ratio, 112.0 / 202.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace symmat
