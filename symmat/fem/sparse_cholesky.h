@@ -49,6 +49,11 @@ class SparseCholesky {
     // parts"), for factorizations of at least min_flops_for_two_parts (CHOLMOD's count).
     bool two_parts = true;
     double min_flops_for_two_parts = 1e6;
+    // nrelax of the two parts' factors. Each CHOLMOD OpenMP region costs more inside the team of
+    // two (a team of one nested in it) than outside, so fewer, larger supernodes pay there:
+    // 1.0-1.2x faster factorizations on 9 scenes of 3k-13k tets than with nrelax's values
+    // (BUILD_NOTES.md, "A factorization in two parts").
+    std::array<int, 3> two_part_nrelax = {32, 128, 256};
   };
 
   SparseCholesky();
