@@ -119,11 +119,13 @@ SupernodeTree SupernodeTreeOf(const cholmod_factor& L) {
   tree.parent.assign(num_supernodes, -1);
   tree.columns.resize(num_supernodes);
   tree.flops.resize(num_supernodes);
+  tree.entries.resize(num_supernodes);
   for (int q = 0; q < num_supernodes; ++q) {
     const int k = super[q + 1] - super[q], m = pi[q + 1] - pi[q];
     tree.columns[q] = k;
     const double kd = k, below = m - k;
     tree.flops[q] = kd * kd * kd / 3.0 + below * kd * kd + below * below * kd;
+    tree.entries[q] = kd * (kd + 1.0) / 2.0 + below * kd;
     // The parent holds the first row below the supernode's diagonal block.
     if (m > k) tree.parent[q] = supernode_of_column[rows[pi[q] + k]];
   }

@@ -23,8 +23,9 @@ using internal::ViewLower;
 constexpr Eigen::Index kMinColumnsPerPart = 8;
 
 // A split into two parts is taken when its modeled time is at most this share of the serial
-// factorization's (SplitSupernodeTree).
-constexpr double kMaxTwoPartTimeRatio = 0.8;
+// one's (SplitSupernodeTree). The model is cautious: on the shipped scenes, those modeled at
+// 0.9-0.99 were 1.03-1.3x faster per factorization and two 40-column solves (BUILD_NOTES.md).
+constexpr double kMaxTwoPartTimeRatio = 0.95;
 
 }  // namespace
 
@@ -130,7 +131,8 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
   if (impl_->options.two_parts && ordered->is_super &&
       c.fl >= impl_->options.min_flops_for_two_parts) {
     const SupernodeTreeSplit split =
-        SplitSupernodeTree(internal::SupernodeTreeOf(*ordered), kMaxTwoPartTimeRatio);
+        SplitSupernodeTree(internal::SupernodeTreeOf(*ordered),
+                           impl_->options.two_part_solve_columns, kMaxTwoPartTimeRatio);
     if (!split.part.empty()) {
       part_of_position.resize(n);
       const int* super = static_cast<const int*>(ordered->super);

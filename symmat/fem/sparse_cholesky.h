@@ -44,10 +44,13 @@ class SparseCholesky {
     // CHOLMOD's Common->nrelax: supernode sizes below which supernodes are merged.
     std::array<int, 3> nrelax = {16, 64, 128};
     // Where the elimination tree of the supernodal METIS factorization splits below a small top
-    // set, and the split is modeled to save at least a fifth of the time, factor and solve its
+    // set, and the split is modeled to save at least 5% of the time of a factorization and of
+    // two_part_solve_columns right-hand sides solved with it (SplitSupernodeTree; the
+    // optimizer solves about 40 forces and 40 adjoints per factorization), factor and solve its
     // two parts on two threads at once (TwoPartCholesky; BUILD_NOTES.md, "A factorization in two
     // parts"), for factorizations of at least min_flops_for_two_parts (CHOLMOD's count).
     bool two_parts = true;
+    double two_part_solve_columns = 80;
     double min_flops_for_two_parts = 1e6;
     // nrelax of the two parts' factors. Each CHOLMOD OpenMP region costs more inside the team of
     // two (a team of one nested in it) than outside, so fewer, larger supernodes pay there:

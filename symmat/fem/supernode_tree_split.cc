@@ -27,16 +27,19 @@ double DealSubtrees(const std::vector<int>& roots, const std::vector<double>& su
 
 }  // namespace
 
-SupernodeTreeSplit SplitSupernodeTree(const SupernodeTree& tree, double max_time_ratio) {
+SupernodeTreeSplit SplitSupernodeTree(const SupernodeTree& tree, double solve_columns,
+                                      double max_time_ratio) {
   const int num_supernodes = static_cast<int>(tree.parent.size());
   CHECK_EQ(tree.columns.size(), tree.parent.size());
   CHECK_EQ(tree.flops.size(), tree.parent.size());
-  std::vector<double> subtree_flops(tree.flops);
+  CHECK_EQ(tree.entries.size(), tree.parent.size());
+  std::vector<double> subtree_flops(tree.flops), subtree_entries(tree.entries);
   std::vector<std::vector<int>> children(num_supernodes);
   std::vector<int> forest;  // roots of the subtrees below the top set
-  double total_flops = 0.0;
+  double total_flops = 0.0, total_entries = 0.0;
   for (int q = 0; q < num_supernodes; ++q) {
     total_flops += tree.flops[q];
+    total_entries += tree.entries[q];
     const int parent = tree.parent[q];
     if (parent < 0) {
       forest.push_back(q);
@@ -44,10 +47,12 @@ SupernodeTreeSplit SplitSupernodeTree(const SupernodeTree& tree, double max_time
     }
     CHECK_GT(parent, q) << "supernode tree not postordered";
     subtree_flops[parent] += subtree_flops[q];
+    subtree_entries[parent] += subtree_entries[q];
     children[parent].push_back(q);
   }
   SupernodeTreeSplit best;
-  if (total_flops <= 0.0) return best;
+  const double serial_time = total_flops + 2.0 * total_entries * solve_columns;
+  if (serial_time <= 0.0) return best;
   std::vector<int> top;
   double top_flops = 0.0, top_columns = 0.0;
   std::vector<int> best_top, best_forest, best_parts, parts;
@@ -55,8 +60,12 @@ SupernodeTreeSplit SplitSupernodeTree(const SupernodeTree& tree, double max_time
   for (int cut = 0; cut < 64 && !forest.empty(); ++cut) {
     if (forest.size() >= 2) {
       const double heavier = DealSubtrees(forest, subtree_flops, &parts);
-      const double time = 2.0 * top_flops + heavier + top_columns * top_columns * top_columns;
-      const double ratio = time / total_flops;
+      double entries[2] = {0.0, 0.0};
+      for (size_t i = 0; i < forest.size(); ++i) entries[parts[i]] += subtree_entries[forest[i]];
+      const double t = top_columns;
+      const double factorization = 2.0 * top_flops + heavier + t * t * t;
+      const double solves = (4.0 * std::max(entries[0], entries[1]) + 6.0 * t * t) * solve_columns;
+      const double ratio = (factorization + solves) / serial_time;
       if (ratio < std::min(best.modeled_time_ratio, max_time_ratio)) {
         best.modeled_time_ratio = ratio;
         best_top = top;
@@ -64,7 +73,7 @@ SupernodeTreeSplit SplitSupernodeTree(const SupernodeTree& tree, double max_time
         best_parts = parts;
       }
     }
-    if (top_columns * top_columns * top_columns > total_flops) break;
+    if (top_columns * top_columns * top_columns > serial_time) break;
     auto heaviest = std::max_element(forest.begin(), forest.end(), [&](int a, int b) {
       return subtree_flops[a] < subtree_flops[b];
     });

@@ -68,7 +68,8 @@ void LowerOfSubmatrix(const Eigen::SparseMatrix<double>& lower, const std::vecto
 
 // The supernodal elimination tree of a supernodal (symbolic or numeric) factor. A supernode of k
 // columns and m rows (its own k included) costs k^3 / 3 for its diagonal block, (m - k) k^2 for
-// the rows below it and (m - k)^2 k for its updates to its ancestors.
+// the rows below it and (m - k)^2 k for its updates to its ancestors; it holds k (k + 1) / 2 +
+// (m - k) k entries of L.
 SupernodeTree SupernodeTreeOf(const cholmod_factor& L);
 
 }  // namespace internal

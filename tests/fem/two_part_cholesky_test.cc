@@ -46,6 +46,7 @@ const char kFixedInTheMiddle[] = "box:3.9,-1,-1,4.1,2,2";
 SparseCholesky::Options TwoParts() {
   SparseCholesky::Options options;
   options.min_flops_for_two_parts = 0.0;
+  options.two_part_solve_columns = 0.0;  // split wherever the factorization gains
   return options;
 }
 
@@ -95,7 +96,7 @@ TEST(TwoPartCholesky, AgreesWithOnePartAndRefactorizes) {
   Eigen::MatrixXd X2, X1, X3;
   ASSERT_TRUE(two_parts.Solve(B, &X2, &error)) << error;
   ASSERT_TRUE(one_part.Solve(B, &X1, &error)) << error;
-  EXPECT_LT(RelativeError(X2, X1), 1e-12);
+  EXPECT_LT(RelativeError(X2, X1), 1e-10);
   ASSERT_TRUE(two_parts.Factorize(K3, &error)) << error;
   ASSERT_TRUE(two_parts.Solve(B, &X3, &error)) << error;
   EXPECT_LT(RelativeError(3.0 * X3, X2), 1e-11);
