@@ -18,7 +18,7 @@
 // similar work (most meshes of parts with a narrow middle or several arms; a part clamped in the
 // middle falls apart into two), Analyze() hands the matrix to TwoPartCholesky instead, which
 // factors and solves the two parts on two threads at once (BUILD_NOTES.md, "A factorization in
-// two parts": 1.6-1.9x faster factorizations at 12k tets).
+// two parts": 1.5-1.6x faster factorizations at 12k tets, 1.6-1.8x at 100k).
 // CHOLMOD prints nothing: its errors and warnings are collected and returned in the error
 // string. Each instance has its own cholmod_common; an instance is not thread-safe (Solve()
 // updates CHOLMOD's workspace), use one per thread.
