@@ -23,8 +23,8 @@ using internal::ViewLower;
 constexpr Eigen::Index kMinColumnsPerPart = 8;
 
 // A split into two parts is taken when its modeled time is at most this share of the serial
-// one's (SplitSupernodeTree). The model is cautious: on the shipped scenes, those modeled at
-// 0.9-0.99 were 1.03-1.3x faster per factorization and two 40-column solves (BUILD_NOTES.md).
+// one's (SplitSupernodeTree). The model is cautious: the shipped scenes modeled at 0.89-0.94
+// were 1.04-1.13x faster per factorization and two 40-column solves (BUILD_NOTES.md).
 constexpr double kMaxTwoPartTimeRatio = 0.95;
 
 }  // namespace
