@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 namespace symmat {
 namespace {
 
@@ -9,15 +12,21 @@ constexpr int kTop = SupernodeTreeSplit::kTop;
 
 // The tests without solves (solve_columns 0) check the factorization's part of the model.
 
+SupernodeTree MakeTree(std::vector<int> parent, std::vector<int> columns, std::vector<double> flops,
+                       std::vector<double> entries) {
+  SupernodeTree tree;
+  tree.parent = std::move(parent);
+  tree.columns = std::move(columns);
+  tree.flops = std::move(flops);
+  tree.entries = std::move(entries);
+  return tree;
+}
+
 // Two subtrees of two supernodes each under a root of one column:
 //   0 -> 1 -> 4 <- 3 <- 2
 SupernodeTree TwoBranches(double left, double right) {
-  SupernodeTree tree;
-  tree.parent = {1, 4, 3, 4, -1};
-  tree.columns = {3, 3, 3, 3, 1};
-  tree.flops = {left, left, right, right, 1.0};
-  tree.entries = {10, 10, 10, 10, 1};
-  return tree;
+  return MakeTree({1, 4, 3, 4, -1}, {3, 3, 3, 3, 1}, {left, left, right, right, 1.0},
+                  {10, 10, 10, 10, 1});
 }
 
 TEST(SplitSupernodeTree, PutsTwoEqualBranchesInTwoPartsBelowTheirRoot) {
@@ -32,11 +41,7 @@ TEST(SplitSupernodeTree, PutsTwoEqualBranchesInTwoPartsBelowTheirRoot) {
 }
 
 TEST(SplitSupernodeTree, SplitsTwoRootsWithoutATop) {
-  SupernodeTree tree;
-  tree.parent = {1, -1, 3, -1};
-  tree.columns = {4, 4, 4, 4};
-  tree.flops = {10, 10, 10, 10};
-  tree.entries = {1, 1, 1, 1};
+  const SupernodeTree tree = MakeTree({1, -1, 3, -1}, {4, 4, 4, 4}, {10, 10, 10, 10}, {1, 1, 1, 1});
   const SupernodeTreeSplit split = SplitSupernodeTree(tree, 0.0, 0.8);
   ASSERT_EQ(split.part.size(), 4u);
   EXPECT_EQ(split.part[0], split.part[1]);
@@ -47,11 +52,7 @@ TEST(SplitSupernodeTree, SplitsTwoRootsWithoutATop) {
 }
 
 TEST(SplitSupernodeTree, DoesNotSplitAChainOrALopsidedTree) {
-  SupernodeTree chain;
-  chain.parent = {1, 2, 3, -1};
-  chain.columns = {2, 2, 2, 2};
-  chain.flops = {5, 5, 5, 5};
-  chain.entries = {1, 1, 1, 1};
+  const SupernodeTree chain = MakeTree({1, 2, 3, -1}, {2, 2, 2, 2}, {5, 5, 5, 5}, {1, 1, 1, 1});
   EXPECT_TRUE(SplitSupernodeTree(chain, 0.0, 0.8).part.empty());
   EXPECT_EQ(SplitSupernodeTree(chain, 0.0, 0.8).modeled_time_ratio, 1.0);
   // One branch with 9 times the work of the other: at best (2 + 900 + 1) / 1001 > 0.8.
@@ -67,11 +68,7 @@ TEST(SplitSupernodeTree, DoesNotSplitBelowAWideTop) {
 
 TEST(SplitSupernodeTree, CutsThroughAChainAboveTheFork) {
   // 0 -> 2 <- 1, 2 -> 3: the top is the chain {3, 2}, the parts are 0 and 1.
-  SupernodeTree tree;
-  tree.parent = {2, 2, 3, -1};
-  tree.columns = {1, 1, 1, 1};
-  tree.flops = {100, 100, 1, 1};
-  tree.entries = {1, 1, 1, 1};
+  const SupernodeTree tree = MakeTree({2, 2, 3, -1}, {1, 1, 1, 1}, {100, 100, 1, 1}, {1, 1, 1, 1});
   const SupernodeTreeSplit split = SplitSupernodeTree(tree, 0.0, 0.8);
   ASSERT_EQ(split.part.size(), 4u);
   EXPECT_EQ(split.part[3], kTop);
