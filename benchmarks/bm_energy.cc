@@ -2,9 +2,10 @@
 //
 //   BM_EnergyValue             AsymmetryEnergy::Evaluate without gradient: assembly, numeric
 //                              factorization, one block solve with the N training forces, S U.
-//   BM_EnergyValueAndGradient  the same plus the adjoint block solve and the O(N |E|) gather;
+//   BM_EnergyValueAndGradient  the same plus the adjoint block solve and the gather;
 //                              gather + adjoint = the difference of the two.
-//   BM_Gather                  the gradient gather alone (AdjointGather, closed form).
+//   BM_Gather                  the gradient gather alone (AdjointGather, node-pair form) on
+//                              inputs already transposed.
 //   BM_GatherMatrixForm        the same sums through the 12x12 element matrices, for the ratio.
 //   BM_Locate                  PointLocator::Locate on 10,000 random points of the bounding box
 //                              enlarged by 10% (inside and outside points), time per batch.
@@ -98,24 +99,24 @@ void BM_EnergyValueAndGradient(benchmark::State& state, const std::string& path)
   SetCounters(state, problem);
 }
 
-// The gradient gather alone, on random U and Lambda of the training set's shape (num_free by N):
-// the transposes and AdjointGather::Gather, as AsymmetryEnergy::Evaluate runs them.
+// The gradient gather alone, AdjointGather::Gather as AsymmetryEnergy::Evaluate runs it, on random
+// U^T and Lambda^T of the training set's shape (N by num_free).
 void BM_Gather(benchmark::State& state, const std::string& path) {
   Problem& problem = GetProblem(path, true);
   const StiffnessAssembler& assembler = problem.scene->setup->assembler();
   const AdjointGather gather(problem.scene->mesh, assembler);
-  const Eigen::MatrixXd U = Eigen::MatrixXd::Random(assembler.num_free(), problem.F.cols());
-  const Eigen::MatrixXd L = Eigen::MatrixXd::Random(assembler.num_free(), problem.F.cols());
+  const Eigen::MatrixXd Ut = Eigen::MatrixXd::Random(problem.F.cols(), assembler.num_free());
+  const Eigen::MatrixXd Lt = Eigen::MatrixXd::Random(problem.F.cols(), assembler.num_free());
   Eigen::VectorXd gradient;
   for (auto _ : state) {
-    gather.Gather(U.transpose(), L.transpose(), &gradient);
+    gather.Gather(Ut, Lt, &gradient);
     benchmark::DoNotOptimize(gradient.data());
   }
   SetCounters(state, problem);
 }
 
 // The same sums through the 12 x 12 element matrices, sum(K_e .* (Lambda_e^T U_e)): the form the
-// closed-form gather replaced, kept to measure the ratio side by side.
+// node-pair gather replaced, kept to measure the ratio side by side.
 void BM_GatherMatrixForm(benchmark::State& state, const std::string& path) {
   Problem& problem = GetProblem(path, true);
   const StiffnessAssembler& assembler = problem.scene->setup->assembler();
@@ -126,11 +127,10 @@ void BM_GatherMatrixForm(benchmark::State& state, const std::string& path) {
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 3; ++c)
         element_dofs[e][3 * a + c] = dofs.full_to_free[3 * mesh.T(e, a) + c];
-  const Eigen::MatrixXd U = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
-  const Eigen::MatrixXd L = Eigen::MatrixXd::Random(dofs.num_free(), problem.F.cols());
+  const Eigen::MatrixXd Ut = Eigen::MatrixXd::Random(problem.F.cols(), dofs.num_free());
+  const Eigen::MatrixXd Lt = Eigen::MatrixXd::Random(problem.F.cols(), dofs.num_free());
   Eigen::VectorXd gradient(mesh.num_tets());
   for (auto _ : state) {
-    const Eigen::MatrixXd Ut = U.transpose(), Lt = L.transpose();
 #pragma omp parallel
     {
       Eigen::MatrixXd Ue(Ut.rows(), 12), Le(Lt.rows(), 12);

@@ -1,6 +1,8 @@
 #include "symmat/energy/adjoint_gather.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glog/logging.h>
 
@@ -10,17 +12,9 @@
 namespace symmat {
 namespace {
 
-// H (N by 9, column 3 k + j = sqrt(vol) d x_j / d X_k for every force) of the nodal field X
-// (N by num_free, transposed) on an element.
-template <typename Element>
-void ScaledGradient(const Element& element, const Eigen::MatrixXd& X, Eigen::MatrixXd* H) {
-  H->setZero();
-  for (int a = 0; a < 4; ++a) {
-    if (element.first_dof[a] < 0) continue;
-    const auto Xa = X.middleCols<3>(element.first_dof[a]);  // N by 3: the node's x, y, z
-    for (int k = 0; k < 3; ++k) H->middleCols<3>(3 * k) += element.G(a, k) * Xa;
-  }
-}
+// The 10 node pairs (a, b), a <= b, of a tet's corners: the 4 diagonal blocks, then the 6 edges.
+constexpr std::array<std::array<int, 2>, 10> kCornerPairs = {
+    {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
 }  // namespace
 
@@ -31,17 +25,39 @@ AdjointGather::AdjointGather(const TetMesh& mesh, const StiffnessAssembler& asse
   lame_mu_ = lame[1];
   const std::vector<int>& full_to_free = assembler.dofs().full_to_free;
   elements_.resize(mesh.num_tets());
+  std::vector<std::pair<int, int>> keys;  // every tet's free pairs (p, q), p <= q
+  keys.reserve(10 * static_cast<size_t>(mesh.num_tets()));
   for (int e = 0; e < mesh.num_tets(); ++e) {
     const Eigen::Matrix<double, 4, 3> X = TetCorners(mesh, e);
     elements_[e].G = std::sqrt(std::abs(TetVolume(X))) * TetShapeGradients(X);
+    std::array<int, 4> first_dof;
     for (int a = 0; a < 4; ++a) {
       const int node = mesh.T(e, a);
-      const int first = full_to_free[3 * node];
+      first_dof[a] = full_to_free[3 * node];
       for (int c = 1; c < 3; ++c) {
-        CHECK_EQ(full_to_free[3 * node + c], first < 0 ? -1 : first + c)
+        CHECK_EQ(full_to_free[3 * node + c], first_dof[a] < 0 ? -1 : first_dof[a] + c)
             << "node " << node << " has some dofs fixed and some free";
       }
-      elements_[e].first_dof[a] = first;
+    }
+    for (int k = 0; k < 10; ++k) {
+      std::array<int, 2> corners = kCornerPairs[k];
+      if (first_dof[corners[0]] > first_dof[corners[1]]) std::swap(corners[0], corners[1]);
+      elements_[e].pairs[k].corners = corners;
+      elements_[e].pairs[k].pair = -1;
+      if (first_dof[corners[0]] >= 0) keys.emplace_back(first_dof[corners[0]], first_dof[corners[1]]);
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  pairs_.reserve(keys.size());
+  for (const auto& [p, q] : keys) pairs_.push_back({p, q});
+  for (int e = 0; e < mesh.num_tets(); ++e) {
+    for (ElementPair& element_pair : elements_[e].pairs) {
+      const std::pair<int, int> key(full_to_free[3 * mesh.T(e, element_pair.corners[0])],
+                                    full_to_free[3 * mesh.T(e, element_pair.corners[1])]);
+      if (key.first < 0) continue;
+      element_pair.pair =
+          static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
     }
   }
 }
@@ -50,23 +66,35 @@ void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt,
                            Eigen::VectorXd* g) const {
   CHECK_EQ(Ut.rows(), Lt.rows());
   CHECK_EQ(Ut.cols(), Lt.cols());
-  g->resize(static_cast<Eigen::Index>(elements_.size()));
+  const int num_pairs = static_cast<int>(pairs_.size());
   const int num_tets = static_cast<int>(elements_.size());
+  g->resize(num_tets);
+  Eigen::Matrix<double, 9, Eigen::Dynamic> Q(9, num_pairs);  // column k: Q of pair k, 3x3
 #pragma omp parallel
   {
-    Eigen::MatrixXd HU(Ut.rows(), 9), HL(Ut.rows(), 9);
+#pragma omp for schedule(static)
+    for (int k = 0; k < num_pairs; ++k) {
+      const auto Up = Ut.middleCols<3>(pairs_[k].p), Lp = Lt.middleCols<3>(pairs_[k].p);
+      const auto Uq = Ut.middleCols<3>(pairs_[k].q), Lq = Lt.middleCols<3>(pairs_[k].q);
+      Eigen::Map<Eigen::Matrix3d> Qk(Q.col(k).data());
+      Qk.noalias() = Lp.transpose().lazyProduct(Uq);
+      Qk.noalias() += Up.transpose().lazyProduct(Lq);
+    }
 #pragma omp for schedule(static)
     for (int e = 0; e < num_tets; ++e) {
-      ScaledGradient(elements_[e], Ut, &HU);
-      ScaledGradient(elements_[e], Lt, &HL);
-      // tr H = columns 0, 4, 8; H : H' summed over forces; H : H'^T pairs column 3k+j with 3j+k.
-      const double trace_product =
-          (HL.col(0) + HL.col(4) + HL.col(8)).dot(HU.col(0) + HU.col(4) + HU.col(8));
-      double double_dot = 0;
-      for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 3; ++j)
-          double_dot += HL.col(3 * k + j).dot(HU.col(3 * k + j) + HU.col(3 * j + k));
-      (*g)[e] = lame_lambda_ * trace_product + lame_mu_ * double_dot;
+      const Element& element = elements_[e];
+      double sum = 0;
+      for (int k = 0; k < 10; ++k) {
+        const ElementPair& element_pair = element.pairs[k];
+        if (element_pair.pair < 0) continue;
+        const Eigen::Map<const Eigen::Matrix3d> Qk(Q.col(element_pair.pair).data());
+        const Eigen::RowVector3d Ga = element.G.row(element_pair.corners[0]);
+        const Eigen::RowVector3d Gb = element.G.row(element_pair.corners[1]);
+        const double block = lame_lambda_ * Ga.dot(Gb * Qk.transpose()) +
+                             lame_mu_ * (Gb.dot(Ga * Qk.transpose()) + Ga.dot(Gb) * Qk.trace());
+        sum += k < 4 ? 0.5 * block : block;  // a diagonal block's Q counts it twice
+      }
+      (*g)[e] = sum;
     }
   }
 }

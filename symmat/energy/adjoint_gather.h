@@ -3,14 +3,19 @@
 //   g_e = sum_i lambda_{i,e}^T K_e u_{i,e}   for every tet e,
 //
 // with K_e the unscaled element stiffness, u_i the displacements and lambda_i the adjoints of
-// the N training forces. Evaluated in the closed form of K_e (element_stiffness.h) instead of
-// through the 12x12 matrix: with the scaled displacement gradient H(u) = sqrt(vol) sum_a u_a
-// grad(phi_a)^T (a 3x3 matrix per force),
+// the N training forces. The sum over forces is taken once per pair of nodes that share a tet,
+// not once per tet. Split into the 3x3 node blocks K_ab of K_e,
 //
-//   lambda^T K_e u = lame_lambda tr H(lambda) tr H(u) + mu (H(lambda) : H(u) + H(lambda) : H(u)^T),
+//   g_e = sum_{a <= b} < K_ab, Q_ab > (halved for a = b),   Q_ab = Lambda_a^T U_b + U_a^T Lambda_b,
 //
-// which costs about 100 N multiply-adds per tet against 144 N for the matrix form, and reads
-// each node's three dofs as one contiguous block.
+// where U_a (N by 3) holds node a's displacements under all forces, <A, B> = sum A_ij B_ij, and
+// the pair (b, a) is folded into (a, b) by K_ba = K_ab^T. Q_ab (18 N multiply-adds) depends only
+// on the two nodes, so it is formed once for each of the ~V + T node pairs of the mesh instead of
+// in each of the ~5 tets around an edge; what is left per tet does not depend on N: with the
+// closed form K_ab = lame_lambda G_a G_b^T + mu G_b G_a^T + mu (G_a . G_b) I (G_a = sqrt(vol)
+// grad(phi_a), element_stiffness.h),
+//
+//   < K_ab, Q > = lame_lambda G_a^T Q G_b + mu G_b^T Q G_a + mu (G_a . G_b) tr Q.
 #ifndef SYMMAT_ENERGY_ADJOINT_GATHER_H_
 #define SYMMAT_ENERGY_ADJOINT_GATHER_H_
 
@@ -34,11 +39,25 @@ class AdjointGather {
   // holds dof d of every force), so that a node's dofs are 3 contiguous columns.
   void Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt, Eigen::VectorXd* g) const;
 
+  // The number of node pairs (a, b), a <= b, of free nodes sharing a tet: the Q_ab formed.
+  int num_node_pairs() const { return static_cast<int>(pairs_.size()); }
+
  private:
+  // Two free nodes by the free index of their x dof, p <= q.
+  struct NodePair {
+    int p, q;
+  };
+  // One of the 10 node pairs of a tet: its index in pairs_ (-1 if a node is fixed) and the
+  // local corners (a, b) in the order of the pair's (p, q).
+  struct ElementPair {
+    int pair;
+    std::array<int, 2> corners;
+  };
   struct Element {
     Eigen::Matrix<double, 4, 3> G;  // sqrt(|vol|) grad(phi_a) in row a
-    std::array<int, 4> first_dof;   // free index of the node's x dof, -1 if the node is fixed
+    std::array<ElementPair, 10> pairs;
   };
+  std::vector<NodePair> pairs_;  // sorted by (p, q)
   std::vector<Element> elements_;
   double lame_lambda_, lame_mu_;
 };

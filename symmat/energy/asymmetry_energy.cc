@@ -1,5 +1,6 @@
 #include "symmat/energy/asymmetry_energy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -19,6 +20,19 @@ void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs,
     } else {
       local->col(a).setZero();
     }
+  }
+}
+
+// *At = A^T, in blocks of 64 rows of A split over the threads: Eigen's whole-matrix transpose
+// of a num_free by N matrix strides through memory on one thread (3x slower at 12k tets).
+void Transpose(const Eigen::MatrixXd& A, Eigen::MatrixXd* At) {
+  At->resize(A.cols(), A.rows());
+  const int rows = static_cast<int>(A.rows());
+  constexpr int kBlock = 64;
+#pragma omp parallel for schedule(static)
+  for (int first = 0; first < rows; first += kBlock) {
+    const int size = std::min(kBlock, rows - first);
+    At->middleCols(first, size) = A.middleRows(first, size).transpose();
   }
 }
 
@@ -82,22 +96,17 @@ bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* 
   assembler_->Assemble(s, &K_);
   if (!cholesky_.Factorize(K_, error)) return false;
   if (!cholesky_.Solve(F_, &U_, error)) return false;
-  SU_ = S_ * U_;
+  Transpose(U_, &Ut_);
+  SUt_ = Ut_ * St_;
   return true;
 }
 
 double AsymmetryEnergy::UnnormalizedValue() const {
-  return (row_weights_.asDiagonal() * SU_.leftCols(num_forces_).cwiseAbs2())
-      .colwise()
-      .sum()
-      .dot(weights_);
+  return weights_.dot(SUt_.topRows(num_forces_).cwiseAbs2() * row_weights_);
 }
 
 Eigen::VectorXd AsymmetryEnergy::GuardAsymmetries() const {
-  return (row_weights_.asDiagonal() * SU_.rightCols(F_.cols() - num_forces_).cwiseAbs2())
-      .colwise()
-      .sum()
-      .transpose();
+  return SUt_.bottomRows(F_.cols() - num_forces_).cwiseAbs2() * row_weights_;
 }
 
 bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::VectorXd* gradient,
@@ -125,11 +134,15 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
   if (num_guards > 0) {
     c.tail(num_guards) = hinge.derivative;
   }
-  Eigen::MatrixXd L;
-  if (!cholesky_.Solve(St_ * (row_weights_.asDiagonal() * SU_ * c.asDiagonal()), &L, error))
-    return false;
+  // The adjoint right-hand sides S^T W S u_i c_i, formed transposed (row i) where a row of S
+  // reads contiguous columns of SUt.
+  const Eigen::MatrixXd Rt = c.asDiagonal() * SUt_ * row_weights_.asDiagonal() * S_;
+  Eigen::MatrixXd R, L, Lt;
+  Transpose(Rt, &R);
+  if (!cholesky_.Solve(R, &L, error)) return false;
+  Transpose(L, &Lt);
   // dF/ds_e = -2 / F(1) sum_i lambda_{i,e}^T K_e u_{i,e} (the weights are in lambda).
-  gather_.Gather(U_.transpose(), L.transpose(), gradient);
+  gather_.Gather(Ut_, Lt, gradient);
   *gradient *= -2.0 / reference_;
   return true;
 }
@@ -148,7 +161,9 @@ bool AsymmetryEnergy::GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_prob
   if (!cholesky_.Solve(St_ * (row_weights_.cwiseSqrt().asDiagonal() * V), &Y, error)) return false;
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
   diagonal->resize(element_dofs_.size());
-  const Eigen::MatrixXd Ut = U_.leftCols(num_forces_).transpose(), Yt = Y.transpose();
+  const Eigen::MatrixXd Ut = Ut_.topRows(num_forces_);
+  Eigen::MatrixXd Yt;
+  Transpose(Y, &Yt);
 #pragma omp parallel
   {
     Eigen::MatrixXd Ue(Ut.rows(), 12), Ye(Yt.rows(), 12);
@@ -172,7 +187,7 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   const Eigen::VectorXd sqrt_w = row_weights_.cwiseSqrt();
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
   Eigen::Map<Eigen::MatrixXd>(residuals, rows, N) =
-      sqrt_w.asDiagonal() * SU_.leftCols(N) * c.asDiagonal();
+      sqrt_w.asDiagonal() * SUt_.topRows(N).transpose() * c.asDiagonal();
   if (jacobian == nullptr) return true;
   // B = K^{-1} S^T W^{1/2}: one solve per row of S.
   Eigen::MatrixXd B;
@@ -180,7 +195,9 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   if (!cholesky_.Solve(Eigen::MatrixXd(rhs), &B, error)) return false;
   // (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
   Eigen::Map<Eigen::MatrixXd> J(jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
-  const Eigen::MatrixXd Ut = U_.leftCols(N).transpose(), Bt = B.transpose();
+  const Eigen::MatrixXd Ut = Ut_.topRows(N);
+  Eigen::MatrixXd Bt;
+  Transpose(B, &Bt);
 #pragma omp parallel
   {
     Eigen::MatrixXd Ue(Ut.rows(), 12), Be(Bt.rows(), 12);

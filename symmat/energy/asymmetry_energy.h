@@ -7,7 +7,7 @@
 // Evaluate() returns F(s) / F(1), so the value is 1 at the start and does not depend on the
 // units of length, modulus or force. One evaluation is one numeric factorization (the symbolic
 // analysis is done once, in the constructor), one block solve for all forces, one for all
-// adjoints, and an element-parallel gather.
+// adjoints, and a parallel gather (adjoint_gather.h).
 #ifndef SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
 #define SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
 
@@ -82,7 +82,7 @@ class AsymmetryEnergy {
 
   const StiffnessAssembler* assembler_;
   Eigen::SparseMatrix<double> S_;
-  Eigen::SparseMatrix<double> St_;  // S^T, kept for the adjoint right-hand sides
+  Eigen::SparseMatrix<double> St_;  // S^T: (S U)^T = U^T S^T reads contiguous columns of U^T
   Eigen::VectorXd row_weights_;
   Eigen::MatrixXd F_;  // the N forces, then the guard loads
   Eigen::Index num_forces_;
@@ -94,7 +94,8 @@ class AsymmetryEnergy {
   AdjointGather gather_;
   Eigen::SparseMatrix<double> K_;
   SparseCholesky cholesky_;
-  Eigen::MatrixXd U_, SU_;
+  Eigen::MatrixXd U_;         // num_free by (forces + guards): K(s)^{-1} F
+  Eigen::MatrixXd Ut_, SUt_;  // U_^T and (S U_)^T: row i holds force i's dofs / S rows
   double reference_ = 0;
 };
 

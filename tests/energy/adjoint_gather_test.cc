@@ -1,5 +1,7 @@
 #include "symmat/energy/adjoint_gather.h"
 
+#include <algorithm>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,12 +13,19 @@
 namespace symmat {
 namespace {
 
-// The closed form must give sum_i lambda_{i,e}^T K_e u_{i,e} exactly as the 12x12 element matrix
-// does, on a jittered box (tets of every shape and both orientations) with fixed nodes.
+// The node-pair form must give sum_i lambda_{i,e}^T K_e u_{i,e} exactly as the 12x12 element
+// matrix does, on a jittered box (tets of every shape) with fixed nodes, each tet's corners
+// shuffled so that both orientations and every order of a pair's nodes occur.
 TEST(AdjointGather, EqualsTheElementMatrixFormWithFixedNodes) {
   TetMesh mesh =
       testing::MakeBoxMesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 1, 0.5), 4, 3, 2);
   testing::JitterNodes(&mesh, 0.1, 3);
+  std::mt19937 rng(7);
+  for (int e = 0; e < mesh.num_tets(); ++e) {
+    Eigen::RowVector4i corners = mesh.T.row(e);
+    std::shuffle(corners.data(), corners.data() + 4, rng);
+    mesh.T.row(e) = corners;
+  }
   std::vector<bool> fixed(mesh.num_nodes(), false);
   for (int n = 0; n < mesh.num_nodes(); ++n) fixed[n] = mesh.V(n, 0) < 0.3;
   const DofMap dofs = MakeDofMap(mesh.num_nodes(), fixed);
@@ -45,6 +54,19 @@ TEST(AdjointGather, EqualsTheElementMatrixFormWithFixedNodes) {
         << "tet " << e;
   }
   EXPECT_GT(elements_with_fixed_nodes, 0);
+}
+
+// One tet has 4 nodes and 6 edges: 10 pairs; fixing a node leaves 3 nodes and 3 edges.
+TEST(AdjointGather, FormsOneQPerFreeNodeAndFreeEdge) {
+  TetMesh tet;
+  tet.V = Eigen::MatrixX3d(4, 3);
+  tet.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  tet.T = Eigen::MatrixX4i(1, 4);
+  tet.T << 2, 0, 3, 1;
+  const DofMap all_free = MakeDofMap(4, std::vector<bool>(4, false));
+  EXPECT_EQ(AdjointGather(tet, StiffnessAssembler(tet, all_free, 1.0, 0.3)).num_node_pairs(), 10);
+  const DofMap one_fixed = MakeDofMap(4, {false, false, true, false});
+  EXPECT_EQ(AdjointGather(tet, StiffnessAssembler(tet, one_fixed, 1.0, 0.3)).num_node_pairs(), 6);
 }
 
 }  // namespace
