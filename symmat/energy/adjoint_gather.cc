@@ -44,7 +44,8 @@ AdjointGather::AdjointGather(const TetMesh& mesh, const StiffnessAssembler& asse
       if (first_dof[corners[0]] > first_dof[corners[1]]) std::swap(corners[0], corners[1]);
       elements_[e].pairs[k].corners = corners;
       elements_[e].pairs[k].pair = -1;
-      if (first_dof[corners[0]] >= 0) keys.emplace_back(first_dof[corners[0]], first_dof[corners[1]]);
+      if (first_dof[corners[0]] >= 0)
+        keys.emplace_back(first_dof[corners[0]], first_dof[corners[1]]);
     }
   }
   std::sort(keys.begin(), keys.end());
