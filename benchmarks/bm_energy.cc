@@ -104,7 +104,7 @@ void BM_EnergyValueAndGradient(benchmark::State& state, const std::string& path)
 void BM_Gather(benchmark::State& state, const std::string& path) {
   Problem& problem = GetProblem(path, true);
   const StiffnessAssembler& assembler = problem.scene->setup->assembler();
-  const AdjointGather gather(problem.scene->mesh, assembler);
+  AdjointGather gather(problem.scene->mesh, assembler);
   const Eigen::MatrixXd Ut = Eigen::MatrixXd::Random(problem.F.cols(), assembler.num_free());
   const Eigen::MatrixXd Lt = Eigen::MatrixXd::Random(problem.F.cols(), assembler.num_free());
   Eigen::VectorXd gradient;

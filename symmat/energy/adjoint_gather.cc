@@ -64,20 +64,20 @@ AdjointGather::AdjointGather(const TetMesh& mesh, const StiffnessAssembler& asse
 }
 
 void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt,
-                           Eigen::VectorXd* g) const {
+                           Eigen::VectorXd* g) {
   CHECK_EQ(Ut.rows(), Lt.rows());
   CHECK_EQ(Ut.cols(), Lt.cols());
   const int num_pairs = static_cast<int>(pairs_.size());
   const int num_tets = static_cast<int>(elements_.size());
   g->resize(num_tets);
-  Eigen::Matrix<double, 9, Eigen::Dynamic> Q(9, num_pairs);  // column k: Q of pair k, 3x3
+  Q_.resize(9, num_pairs);
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
     for (int k = 0; k < num_pairs; ++k) {
       const auto Up = Ut.middleCols<3>(pairs_[k].p), Lp = Lt.middleCols<3>(pairs_[k].p);
       const auto Uq = Ut.middleCols<3>(pairs_[k].q), Lq = Lt.middleCols<3>(pairs_[k].q);
-      Eigen::Map<Eigen::Matrix3d> Qk(Q.col(k).data());
+      Eigen::Map<Eigen::Matrix3d> Qk(Q_.col(k).data());
       Qk.noalias() = Lp.transpose().lazyProduct(Uq);
       Qk.noalias() += Up.transpose().lazyProduct(Lq);
     }
@@ -88,7 +88,7 @@ void AdjointGather::Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt,
       for (int k = 0; k < 10; ++k) {
         const ElementPair& element_pair = element.pairs[k];
         if (element_pair.pair < 0) continue;
-        const Eigen::Map<const Eigen::Matrix3d> Qk(Q.col(element_pair.pair).data());
+        const Eigen::Map<const Eigen::Matrix3d> Qk(Q_.col(element_pair.pair).data());
         const Eigen::RowVector3d Ga = element.G.row(element_pair.corners[0]);
         const Eigen::RowVector3d Gb = element.G.row(element_pair.corners[1]);
         const double block = lame_lambda_ * Ga.dot(Gb * Qk.transpose()) +

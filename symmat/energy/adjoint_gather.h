@@ -37,7 +37,8 @@ class AdjointGather {
 
   // g (#T) from Ut and Lt, the displacements and adjoints transposed (N by num_free: column d
   // holds dof d of every force), so that a node's dofs are 3 contiguous columns.
-  void Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt, Eigen::VectorXd* g) const;
+  // Not thread-safe: the Q_ab live in a buffer of this object, kept between calls.
+  void Gather(const Eigen::MatrixXd& Ut, const Eigen::MatrixXd& Lt, Eigen::VectorXd* g);
 
   // The number of node pairs (a, b), a <= b, of free nodes sharing a tet: the Q_ab formed.
   int num_node_pairs() const { return static_cast<int>(pairs_.size()); }
@@ -59,6 +60,7 @@ class AdjointGather {
   };
   std::vector<NodePair> pairs_;  // sorted by (p, q)
   std::vector<Element> elements_;
+  Eigen::Matrix<double, 9, Eigen::Dynamic> Q_;  // column k: Q of pair k, 3x3 column-major
   double lame_lambda_, lame_mu_;
 };
 

@@ -97,7 +97,7 @@ bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* 
   if (!cholesky_.Factorize(K_, error)) return false;
   if (!cholesky_.Solve(F_, &U_, error)) return false;
   Transpose(U_, &Ut_);
-  SUt_ = Ut_ * St_;
+  SUt_.noalias() = Ut_ * St_;
   return true;
 }
 
@@ -136,13 +136,12 @@ bool AsymmetryEnergy::Evaluate(const Eigen::VectorXd& s, double* value, Eigen::V
   }
   // The adjoint right-hand sides S^T W S u_i c_i, formed transposed (row i) where a row of S
   // reads contiguous columns of SUt.
-  const Eigen::MatrixXd Rt = c.asDiagonal() * SUt_ * row_weights_.asDiagonal() * S_;
-  Eigen::MatrixXd R, L, Lt;
-  Transpose(Rt, &R);
-  if (!cholesky_.Solve(R, &L, error)) return false;
-  Transpose(L, &Lt);
+  Rt_.noalias() = c.asDiagonal() * SUt_ * row_weights_.asDiagonal() * S_;
+  Transpose(Rt_, &R_);
+  if (!cholesky_.Solve(R_, &L_, error)) return false;
+  Transpose(L_, &Lt_);
   // dF/ds_e = -2 / F(1) sum_i lambda_{i,e}^T K_e u_{i,e} (the weights are in lambda).
-  gather_.Gather(Ut_, Lt, gradient);
+  gather_.Gather(Ut_, Lt_, gradient);
   *gradient *= -2.0 / reference_;
   return true;
 }

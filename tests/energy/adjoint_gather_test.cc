@@ -30,7 +30,7 @@ TEST(AdjointGather, EqualsTheElementMatrixFormWithFixedNodes) {
   for (int n = 0; n < mesh.num_nodes(); ++n) fixed[n] = mesh.V(n, 0) < 0.3;
   const DofMap dofs = MakeDofMap(mesh.num_nodes(), fixed);
   const StiffnessAssembler assembler(mesh, dofs, 210.0, 0.3);
-  const AdjointGather gather(mesh, assembler);
+  AdjointGather gather(mesh, assembler);
   const int N = 5;
   const Eigen::MatrixXd U = Eigen::MatrixXd::Random(dofs.num_free(), N);
   const Eigen::MatrixXd L = Eigen::MatrixXd::Random(dofs.num_free(), N);
