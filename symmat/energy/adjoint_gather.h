@@ -10,10 +10,10 @@
 //
 // where U_a (N by 3) holds node a's displacements under all forces, <A, B> = sum A_ij B_ij, and
 // the pair (b, a) is folded into (a, b) by K_ba = K_ab^T. Q_ab (18 N multiply-adds) depends only
-// on the two nodes, so it is formed once for each of the ~V + T node pairs of the mesh instead of
-// in each of the ~5 tets around an edge; what is left per tet does not depend on N: with the
-// closed form K_ab = lame_lambda G_a G_b^T + mu G_b G_a^T + mu (G_a . G_b) I (G_a = sqrt(vol)
-// grad(phi_a), element_stiffness.h),
+// on the two nodes, so it is formed once per node and once per edge of the mesh (V + E pairs,
+// E about V + T) instead of in each of the ~5 tets around an edge and ~17 around a node. What
+// is left per tet does not depend on N: with the closed form K_ab = lame_lambda G_a G_b^T +
+// mu G_b G_a^T + mu (G_a . G_b) I (G_a = sqrt(vol) grad(phi_a), element_stiffness.h),
 //
 //   < K_ab, Q > = lame_lambda G_a^T Q G_b + mu G_b^T Q G_a + mu (G_a . G_b) tr Q.
 #ifndef SYMMAT_ENERGY_ADJOINT_GATHER_H_
