@@ -24,7 +24,8 @@ void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs,
 }
 
 // *At = A^T, in blocks of 64 rows of A split over the threads: Eigen's whole-matrix transpose
-// of a num_free by N matrix strides through memory on one thread (3x slower at 12k tets).
+// of a num_free by N matrix strides through memory on one thread (0.75 against 0.28 ms at 12k
+// tets, 59 forces).
 void Transpose(const Eigen::MatrixXd& A, Eigen::MatrixXd* At) {
   At->resize(A.cols(), A.rows());
   const int rows = static_cast<int>(A.rows());

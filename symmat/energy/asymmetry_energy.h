@@ -97,8 +97,8 @@ class AsymmetryEnergy {
   Eigen::MatrixXd U_;         // num_free by (forces + guards): K(s)^{-1} F
   Eigen::MatrixXd Ut_, SUt_;  // U_^T and (S U_)^T: row i holds force i's dofs / S rows
   // The adjoint right-hand sides (transposed, then not), the adjoints and their transpose, kept
-  // between evaluations like U_: a fresh num_free by N matrix each time costs its page faults
-  // again (14 MB at 100k tets, 17% of an evaluation there; BUILD_NOTES.md).
+  // between evaluations like U_: a fresh num_free by N matrix each time faults its pages in
+  // again (14 MB at 100k tets: 0.51 against 0.39 s per evaluation there; BUILD_NOTES.md).
   Eigen::MatrixXd Rt_, R_, L_, Lt_;
   double reference_ = 0;
 };
