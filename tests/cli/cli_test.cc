@@ -24,6 +24,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/scoped_temp_dir.h"
+
 namespace {
 
 const std::string kEval = SYMMAT_EVAL_BIN;
@@ -129,15 +131,7 @@ std::string ReplaceOnce(std::string text, const std::string& from, const std::st
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/symmat_cli_test_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    if (!dir_.empty() && std::system(("rm -rf " + Quote(dir_)).c_str()) != 0)
-      ADD_FAILURE() << "rm " << dir_;
-  }
+  void SetUp() override { ASSERT_FALSE(dir_.empty()); }
 
   std::string Path(const std::string& name) const { return dir_ + "/" + name; }
   // The output flags of every failing case: both point into the test's folder.
@@ -169,7 +163,8 @@ class CliTest : public ::testing::Test {
     EXPECT_EQ(ListDirectory(dir_), before) << "files were left behind:\n" << r.output;
   }
 
-  std::string dir_;
+  const symmat::testing::ScopedTempDir temp_{"cli_test"};
+  const std::string dir_ = temp_.path();
 };
 
 // --- A control: the good box scene runs and writes both outputs, and nothing else. ----------

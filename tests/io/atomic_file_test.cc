@@ -14,7 +14,8 @@ namespace symmat {
 namespace {
 
 TEST(WriteFileAtomically, CreatesAndReplacesFilesLeavingNoTemporary) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   const std::string path = dir + "/out.json";
   std::string error;
   ASSERT_TRUE(WriteFileAtomically(path, "first", &error)) << error;
@@ -25,7 +26,8 @@ TEST(WriteFileAtomically, CreatesAndReplacesFilesLeavingNoTemporary) {
 }
 
 TEST(WriteFileAtomically, ReportsMissingDirectoryByPath) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   std::string error;
   EXPECT_FALSE(WriteFileAtomically(dir + "/missing/out.csv", "x", &error));
   EXPECT_CONTAINS(error, dir + "/missing/out.csv");
@@ -35,7 +37,8 @@ TEST(WriteFileAtomically, ReportsMissingDirectoryByPath) {
 
 TEST(WriteFileAtomically, RemovesTheTemporaryWhenTheRenameFails) {
   // The target is a non-empty directory, so the rename fails after the data was written.
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   const std::string target = dir + "/taken";
   ASSERT_EQ(mkdir(target.c_str(), 0755), 0);
   testing::WriteStringToFile(target + "/inside", "keep");
@@ -47,7 +50,8 @@ TEST(WriteFileAtomically, RemovesTheTemporaryWhenTheRenameFails) {
 }
 
 TEST(WritePvd, ListsTheFramesInOrder) {
-  const std::string path = testing::MakeTempDir() + "/run.pvd";
+  const testing::ScopedTempDir temp;
+  const std::string path = temp.File("run.pvd");
   std::string error;
   ASSERT_TRUE(WritePvd(path, {{0.0, "frame_0.vtu"}, {0.25, "frame_1 & more.vtu"}}, &error))
       << error;
@@ -63,7 +67,8 @@ TEST(WritePvd, ListsTheFramesInOrder) {
 }
 
 TEST(WritePvd, RejectsNonFiniteTimesAndUnwritablePaths) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   std::string error;
   EXPECT_FALSE(WritePvd(dir + "/run.pvd", {{1.0 / 0.0, "a.vtu"}}, &error));
   EXPECT_CONTAINS(error, dir + "/run.pvd: frame 0 has a non-finite time");

@@ -1,11 +1,10 @@
-// Helpers shared by the symmat/io tests: a jittered box mesh, temporary directories, whole-file
-// reads and writes, and exact mesh comparison.
+// Helpers shared by the symmat/io tests: a jittered box mesh, temporary directories (ScopedTempDir),
+// whole-file reads and writes, and exact mesh comparison.
 #ifndef SYMMAT_TESTS_IO_IO_TEST_UTIL_H_
 #define SYMMAT_TESTS_IO_IO_TEST_UTIL_H_
 
 #include <dirent.h>
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <cstdio>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "symmat/mesh/tet_mesh.h"
+#include "tests/support/scoped_temp_dir.h"
 #include "tests/support/test_meshes.h"
 
 namespace symmat {
@@ -26,14 +26,6 @@ inline TetMesh MakeJitteredBox() {
       MakeBoxMesh(Eigen::Vector3d(-1.0, 0.0, 0.5), Eigen::Vector3d(2.0, 1.0, 1.5), 3, 2, 2);
   JitterNodes(&mesh, 0.05, 17);
   return mesh;
-}
-
-// A fresh empty directory under the GoogleTest temporary directory.
-inline std::string MakeTempDir() {
-  std::string pattern = ::testing::TempDir() + "symmat_io_XXXXXX";
-  const char* dir = mkdtemp(&pattern[0]);
-  EXPECT_NE(dir, nullptr);
-  return pattern;
 }
 
 inline std::vector<std::string> ListDir(const std::string& dir) {

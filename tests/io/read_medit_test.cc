@@ -72,7 +72,8 @@ TEST(ReadMedit, RoundTripsAndNotesSkippedSections) {
 }
 
 TEST(ReadMedit, ReadsFromAPath) {
-  const std::string path = testing::MakeTempDir() + "/box.mesh";
+  const testing::ScopedTempDir temp;
+  const std::string path = temp.File("box.mesh");
   const TetMesh mesh = testing::MakeJitteredBox();
   testing::WriteStringToFile(path, WriteMedit(mesh));
   TetMesh read;

@@ -23,7 +23,8 @@ std::string JoinNotes(const std::vector<std::string>& notes) {
 }
 
 TEST(ReadMesh, DispatchesByExtensionAndValidates) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   // An inverted tet and an unreferenced node: reoriented and warned about.
   testing::WriteStringToFile(dir + "/tet.MESH", kMedit);
   TetMesh mesh;
@@ -69,7 +70,8 @@ TEST(ReadMesh, ReadsTheSceneMeshTetgenWrote) {
 }
 
 TEST(ReadMesh, RejectsUnknownExtensionsAndInvalidMeshes) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   TetMesh mesh;
   std::string error;
   EXPECT_FALSE(ReadMesh(dir + "/mesh.stl", &mesh, nullptr, &error));

@@ -72,7 +72,8 @@ TEST(ReadTetgen, RoundTripsZeroAndOneBasedFiles) {
 }
 
 TEST(ReadTetgen, ReadsByStemOrEitherFileName) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   const TetMesh mesh = testing::MakeJitteredBox();
   const TetgenFiles files = WriteTetgen(mesh, 1);
   testing::WriteStringToFile(dir + "/box.node", files.node);

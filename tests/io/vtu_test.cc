@@ -45,7 +45,8 @@ std::string ParseError(const std::string& bytes) {
 
 // The text WriteVtu() writes for `mesh` in the given encoding.
 std::string WrittenVtu(const TetMesh& mesh, VtuEncoding encoding, const Fields& fields = {}) {
-  const std::string path = testing::MakeTempDir() + "/mesh.vtu";
+  const testing::ScopedTempDir temp;
+  const std::string path = temp.File("mesh.vtu");
   std::string error;
   EXPECT_TRUE(WriteVtu(path, mesh, fields.point_data, fields.cell_data, encoding, &error)) << error;
   return testing::ReadStringFromFile(path);
@@ -65,7 +66,8 @@ class VtuRoundTrip : public ::testing::TestWithParam<VtuEncoding> {};
 TEST_P(VtuRoundTrip, ReadsBackMeshAndFieldsExactly) {
   const TetMesh mesh = testing::MakeJitteredBox();
   const Fields fields = MakeFields(mesh);
-  const std::string path = testing::MakeTempDir() + "/box.vtu";
+  const testing::ScopedTempDir temp;
+  const std::string path = temp.File("box.vtu");
   std::string error;
   ASSERT_TRUE(WriteVtu(path, mesh, fields.point_data, fields.cell_data, GetParam(), &error))
       << error;
@@ -101,7 +103,8 @@ TEST(WriteVtu, WritesTheVtkLayout) {
 
 TEST(WriteVtu, RejectsFieldsOfTheWrongSize) {
   const TetMesh mesh = testing::MakeJitteredBox();
-  const std::string path = testing::MakeTempDir() + "/bad.vtu";
+  const testing::ScopedTempDir temp;
+  const std::string path = temp.File("bad.vtu");
   std::string error;
   std::vector<VtuField> wrong = {{"stress", Eigen::MatrixXd::Zero(mesh.num_nodes(), 1)}};
   EXPECT_FALSE(WriteVtu(path, mesh, {}, wrong, VtuEncoding::kAscii, &error));
@@ -117,7 +120,8 @@ TEST(WriteVtu, RejectsFieldsOfTheWrongSize) {
 }
 
 TEST(WriteVtu, ReportsUnwritablePathAndLeavesNoFile) {
-  const std::string dir = testing::MakeTempDir();
+  const testing::ScopedTempDir temp;
+  const std::string& dir = temp.path();
   std::string error;
   EXPECT_FALSE(
       WriteVtu(dir + "/no/such/dir/out.vtu", OneTet(), {}, {}, VtuEncoding::kBase64, &error));

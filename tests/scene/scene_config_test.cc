@@ -7,6 +7,7 @@
 
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/symmetry/parse_symmetry.h"
+#include "tests/support/scoped_temp_dir.h"
 
 namespace symmat {
 namespace {
@@ -16,10 +17,10 @@ namespace {
   return ::testing::AssertionFailure() << "'" << message << "' does not contain '" << text << "'";
 }
 
+// Writes `text` to `name` in a folder of this test binary's own, removed when it exits.
 std::string WriteScene(const std::string& name, const std::string& text) {
-  const std::string dir = ::testing::TempDir() + "symmat_scene_config_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/" + name;
+  static const testing::ScopedTempDir dir("scene_config_test");
+  const std::string path = dir.File(name);
   std::ofstream(path) << text;
   return path;
 }
