@@ -17,8 +17,10 @@ bool SetBlasThreads(int num_threads) {
 }
 
 int BlasThreads() {
+  // Looked up once: the factorization and the solves ask at every call.
   using GetThreads = int (*)();
-  auto get_threads = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  static const auto get_threads =
+      reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   return get_threads == nullptr ? 0 : get_threads();
 }
 
