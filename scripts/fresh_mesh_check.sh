@@ -25,6 +25,8 @@ CASES=(
   "bird_4k_h013|bird|h 0.13|reflection:0,0,0:1,0,0|slab:0,0,0:1,0,0:0.35|down_ends,gravity,outward"
   "gear5_graded_h012|gear5_graded|h 0.12|cyclic:0,0,0:0,0,1:5|cylinder:0,0,0:0,0,1:0.3|down_ends,spin,outward"
   "star8_graded_h01|star8_graded|h 0.1|cyclic:0,0,0:0,0,1:8|cylinder:0,0,0:0,0,1:0.3|down_ends,spin,outward"
+  "cuboid_graded_h015|cuboid_graded|h 0.15|reflection:0,0,0:1,0,0|slab:0,0,0:1,0,0:0.3|down_ends,outward"
+  "star3_graded_h01|star3_graded|h 0.1|cyclic:0,0,0:0,0,1:3|cylinder:0,0,0:0,0,1:0.3|down_ends,spin,outward"
 )
 names=()
 for c in "${CASES[@]}"; do
