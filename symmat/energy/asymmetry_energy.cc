@@ -12,7 +12,7 @@ namespace {
 
 // Copies the element's 12 dof columns of Xt (N by num_free, the transpose of a free-dof block)
 // into local (N by 12); fixed dofs give zero columns.
-void GatherElement(const Eigen::MatrixXd& Xt, const std::array<int, 12>& dofs,
+void GatherElement(const Eigen::Ref<const Eigen::MatrixXd>& Xt, const std::array<int, 12>& dofs,
                    Eigen::MatrixXd* local) {
   for (int a = 0; a < 12; ++a) {
     if (dofs[a] >= 0) {
@@ -161,7 +161,7 @@ bool AsymmetryEnergy::GaussNewtonDiagonal(const Eigen::VectorXd& s, int num_prob
   if (!cholesky_.Solve(St_ * (row_weights_.cwiseSqrt().asDiagonal() * V), &Y, error)) return false;
   const Eigen::VectorXd c = (weights_ / reference_).cwiseSqrt();
   diagonal->resize(element_dofs_.size());
-  const Eigen::MatrixXd Ut = Ut_.topRows(num_forces_);
+  const auto Ut = Ut_.topRows(num_forces_);  // the forces' rows, not the guards'
   Eigen::MatrixXd Yt;
   Transpose(Y, &Yt);
 #pragma omp parallel
@@ -195,7 +195,7 @@ bool AsymmetryEnergy::EvaluateResiduals(const Eigen::VectorXd& s, double* residu
   if (!cholesky_.Solve(Eigen::MatrixXd(rhs), &B, error)) return false;
   // (N rows) by num_tets: entry (i * rows + r, e) = -c_i (B_e^T K_e u_{i,e})_r.
   Eigen::Map<Eigen::MatrixXd> J(jacobian, static_cast<Eigen::Index>(rows) * N, num_tets);
-  const Eigen::MatrixXd Ut = Ut_.topRows(N);
+  const auto Ut = Ut_.topRows(N);
   Eigen::MatrixXd Bt;
   Transpose(B, &Bt);
 #pragma omp parallel
