@@ -6,7 +6,7 @@
 //
 // Evaluate() returns F(s) / F(1), so the value is 1 at the start and does not depend on the
 // units of length, modulus or force. One evaluation is one numeric factorization (the symbolic
-// analysis is done once, in the constructor), one block solve for all forces, one for all
+// analysis is done once, in Initialize()), one block solve for all forces, one for all
 // adjoints, and a parallel gather (adjoint_gather.h).
 #ifndef SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
 #define SYMMAT_ENERGY_ASYMMETRY_ENERGY_H_
