@@ -10,7 +10,9 @@
 //      - kTrustRegion: Ceres' Levenberg-Marquardt on the residual form with per-element bounds
 //        (small scenes: the Jacobian is dense);
 //   3. (L-BFGS-B) if that left a guard load (by default the pulls on the ends) more asymmetric
-//      than at s = 1, minimize again with the guards' hinge w_g P(s) added.
+//      than at s = 1, minimize again with the guards' hinge w_g P(s) added;
+//   4. the safeguard (stiffness_safeguard.h): validation loads no training used, and the result
+//      stepped back towards s = 1 until none of them is more asymmetric than at s = 1.
 //
 // Bounds are enforced by the solvers; the result is never clamped afterwards.
 #ifndef SYMMAT_SOLVER_OPTIMIZE_STIFFNESS_H_
