@@ -130,11 +130,16 @@ DEFINE_int32(mass_safeguard_steps, 10,
 DEFINE_int32(mass_random_loads, 40,
              "Training loads random:1... (must stay below the held-out 1001).");
 DEFINE_int32(mass_bump_loads, 20, "Training loads bump:1...");
-DEFINE_int32(mass_validation_loads, 10,
+DEFINE_int32(mass_validation_loads, 40,
              "Safeguard of the mass step: validation loads random:501... and bump:501..., this "
-             "many of each; "
-             "r steps back towards 1 until none of them gets worse (0: no safeguard).");
-DEFINE_double(mass_validation_min_ratio, 1.0,
+             "many of each, beside the end loads of --mass_validation_end_pulls; r steps back "
+             "towards 1 until none of them gets worse than --mass_validation_min_ratio allows "
+             "(0: no safeguard).");
+DEFINE_string(mass_validation_end_pulls, "default",
+              "Safeguard of the mass step: also validate on down_ends:P, outward:P and (under a "
+              "rotation) spin:P, comma-separated P; 'default' for 10,20,35,60 (BUILD_NOTES.md, "
+              "\"Mass step\"); 'none': the seeded validation loads only.");
+DEFINE_double(mass_validation_min_ratio, 0.98,
               "Safeguard of the mass step: the least accepted ratio l2_rel(r = 1) / l2_rel(r) of a "
               "validation load.");
 DEFINE_double(mass_max_acceleration_change, 0.025,
@@ -152,6 +157,31 @@ using namespace symmat;
 int Fail(const std::string& message) {
   std::fprintf(stderr, "symmat_optimize: error: %s\n", message.c_str());
   return 1;
+}
+
+// The reaches P of end loads (down_ends:P, outward:P, spin:P) in flag --NAME: "default" for
+// `defaults`, "none", or comma-separated percentages in 1..100.
+bool ParseReaches(const std::string& name, const std::string& value,
+                  const std::vector<int>& defaults, std::vector<int>* reaches, std::string* error) {
+  reaches->clear();
+  if (value == "default") {
+    *reaches = defaults;
+    return true;
+  }
+  if (value == "none") return true;
+  std::stringstream percents(value);
+  for (std::string token; std::getline(percents, token, ',');) {
+    const bool digits = !token.empty() && token.size() <= 3 &&
+                        token.find_first_not_of("0123456789") == std::string::npos;
+    const int percent = digits ? std::atoi(token.c_str()) : 0;
+    if (percent < 1 || percent > 100) {
+      *error = "--" + name + ": '" + token +
+               "' is not a percentage in 1..100 (expected e.g. 10,20,30, default or none)";
+      return false;
+    }
+    reaches->push_back(percent);
+  }
+  return true;
 }
 
 bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
@@ -191,22 +221,10 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   for (std::string name; std::getline(guard_list, name, ',');) {
     if (!name.empty()) options->guard_loads.push_back(name);
   }
-  options->end_pull_guards.clear();
-  if (FLAGS_end_pull_guards == "default") {
-    options->end_pull_guards = StiffnessOptimizationOptions::kEndPullGuards;
-  } else if (FLAGS_end_pull_guards != "none") {
-    std::stringstream percents(FLAGS_end_pull_guards);
-    for (std::string token; std::getline(percents, token, ',');) {
-      const bool digits = !token.empty() && token.size() <= 3 &&
-                          token.find_first_not_of("0123456789") == std::string::npos;
-      const int percent = digits ? std::atoi(token.c_str()) : 0;
-      if (percent < 1 || percent > 100) {
-        return *error = "--end_pull_guards: '" + token +
-                        "' is not a percentage in 1..100 (expected e.g. 10,20,30, default or none)",
-               false;
-      }
-      options->end_pull_guards.push_back(percent);
-    }
+  if (!ParseReaches("end_pull_guards", FLAGS_end_pull_guards,
+                    StiffnessOptimizationOptions::kEndPullGuards, &options->end_pull_guards,
+                    error)) {
+    return false;
   }
   options->progress = FLAGS_progress;
   if (FLAGS_num_forces < 1) return *error = "--num_forces must be at least 1", false;
@@ -264,8 +282,9 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->known_weights_by_asymmetry = FLAGS_known_load_weights == "asymmetry";
   if (FLAGS_num_held_out < 0) return *error = "--num_held_out must be non-negative", false;
   if (FLAGS_validation_loads < 0 || FLAGS_validation_loads > 500)
-    return *error = "--validation_loads must be in 0..500 (their seeds 501... stay below the "
-                    "held-out 1001...)",
+    return *error =
+               "--validation_loads must be in 0..500 (their seeds 501... stay below the "
+               "held-out 1001...)",
            false;
   if (FLAGS_safeguard_steps < 1) return *error = "--safeguard_steps must be at least 1", false;
   options->safeguard.num_validation_loads = FLAGS_validation_loads;
@@ -310,6 +329,12 @@ int main(int argc, char** argv) {
   cli::LoadedScene scene;
   StiffnessOptimizationOptions options;
   if (!cli::LoadScene(&scene, &error) || !ParseOptions(&options, &error)) return Fail(error);
+  std::vector<int> mass_validation_end_pulls;  // checked here, before the static step runs
+  if (!ParseReaches("mass_validation_end_pulls", FLAGS_mass_validation_end_pulls,
+                    MassOptimizationOptions::kValidationEndPulls, &mass_validation_end_pulls,
+                    &error)) {
+    return Fail(error);
+  }
 
   // Named loads (the scene's) and held-out random loads, evaluated before and after.
   std::vector<std::string> names;
@@ -335,8 +360,8 @@ int main(int argc, char** argv) {
               scene.group->Name().c_str(), setup.num_fixed_nodes(), setup.dofs().num_free());
   // Each load also with the asymmetric part of its resultant taken out (load_resultant.h).
   std::vector<LoadEvaluation> before, after, before_balanced, after_balanced;
-  if (!EvaluateLoadsAndBalanced(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads,
-                                &before, &before_balanced, &error))
+  if (!EvaluateLoadsAndBalanced(setup, Eigen::VectorXd::Ones(scene.mesh.num_tets()), loads, &before,
+                                &before_balanced, &error))
     return Fail(error);
 
   StiffnessOptimizationResult result;
@@ -363,11 +388,12 @@ int main(int argc, char** argv) {
     std::printf("note: end-pull guard %s skipped: it loads only fixed nodes\n", name.c_str());
   }
   if (result.guards_activated) {
-    std::printf("guards: switched on after %d unguarded iterations (a guard load had got more "
-                "asymmetric), from %s\n",
-                result.guard_activation_iteration,
-                result.guards_restarted ? "s = 1 (the hinge made that result worse than s = 1)"
-                                        : "that result");
+    std::printf(
+        "guards: switched on after %d unguarded iterations (a guard load had got more "
+        "asymmetric), from %s\n",
+        result.guard_activation_iteration,
+        result.guards_restarted ? "s = 1 (the hinge made that result worse than s = 1)"
+                                : "that result");
   }
   for (size_t j = 0; j < result.guard_names.size(); ++j) {
     std::printf("guard load %s: asymmetry A(s) / A(1) = %.3f\n", result.guard_names[j].c_str(),
@@ -377,11 +403,12 @@ int main(int argc, char** argv) {
     std::string worse;
     for (const std::string& name : result.safeguard.worse_at_optimum)
       worse += (worse.empty() ? "" : ", ") + name;
-    std::printf("safeguard: s = 1 + t (s_opt - 1) with t = %.2f on %zu validation loads (worst "
-                "ratio %.3f)%s%s\n",
-                result.safeguard.step, result.safeguard.validation_loads.size(),
-                result.safeguard.worst_ratio,
-                worse.empty() ? "" : "; more asymmetric at the optimizer's s: ", worse.c_str());
+    std::printf(
+        "safeguard: s = 1 + t (s_opt - 1) with t = %.2f on %zu validation loads (worst "
+        "ratio %.3f)%s%s\n",
+        result.safeguard.step, result.safeguard.validation_loads.size(),
+        result.safeguard.worst_ratio,
+        worse.empty() ? "" : "; more asymmetric at the optimizer's s: ", worse.c_str());
   }
   if (!EvaluateLoadsAndBalanced(setup, result.s, loads, &after, &after_balanced, &error))
     return Fail(error);
@@ -512,6 +539,7 @@ int main(int argc, char** argv) {
     mass_options.max_iterations = FLAGS_mass_max_iterations;
     mass_options.num_validation_loads = FLAGS_mass_validation_loads;
     mass_options.min_validation_ratio = FLAGS_mass_validation_min_ratio;
+    mass_options.validation_end_pulls = mass_validation_end_pulls;
     mass_options.max_acceleration_change = FLAGS_mass_max_acceleration_change;
     mass_options.max_frequency_change = FLAGS_mass_max_frequency_change;
     mass_options.progress = FLAGS_progress;

@@ -34,6 +34,9 @@ bool CheckOptions(const MassOptimizationOptions& o, std::string* error) {
     msg << "num_validation_loads must be in [0, 400] (got " << o.num_validation_loads << ")";
   else if (!(o.min_validation_ratio > 0))
     msg << "min_validation_ratio must be positive";
+  else if (std::any_of(o.validation_end_pulls.begin(), o.validation_end_pulls.end(),
+                       [](int p) { return p < 1 || p > 100; }))
+    msg << "validation_end_pulls: each reach must be a percentage in 1..100";
   else if (o.num_safeguard_steps < 1)
     msg << "num_safeguard_steps must be at least 1";
   else if (!(o.max_frequency_change >= 0) || !(o.max_acceleration_change >= 0))
@@ -58,12 +61,33 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s,
   for (int k = 0; k < n; ++k)
     result->validation_loads.push_back("random:" + std::to_string(501 + k));
   for (int k = 0; k < n; ++k) result->validation_loads.push_back("bump:" + std::to_string(501 + k));
-  Eigen::MatrixXd loads;
+  std::vector<std::string> pulls;
+  for (const std::string& base : SymmetricLoadNames(setup.mesh(), setup.group())) {
+    if (base == "gravity") continue;
+    for (int percent : options.validation_end_pulls)
+      pulls.push_back(base + ":" + std::to_string(percent));
+  }
+  Eigen::MatrixXd seeded, pull_loads;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
                             setup.nodal_volumes(), setup.boundary_areas(), LoadIntegration::kNodal,
-                            &loads, error)) {
+                            &seeded, error) ||
+      !DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
+                            setup.boundary_areas(), LoadIntegration::kNodal, &pull_loads, error)) {
     return false;
   }
+  // The end loads that load a free dof (a reach inside the fixed region loads nothing).
+  const Eigen::MatrixXd free_pulls = RestrictRows(setup.dofs(), pull_loads);
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index j = 0; j < pull_loads.cols(); ++j) {
+    if (free_pulls.col(j).squaredNorm() > 0) {
+      kept.push_back(j);
+      result->validation_loads.push_back(pulls[j]);
+    }
+  }
+  Eigen::MatrixXd loads(seeded.rows(), seeded.cols() + static_cast<Eigen::Index>(kept.size()));
+  loads.leftCols(seeded.cols()) = seeded;
+  for (size_t k = 0; k < kept.size(); ++k)
+    loads.col(seeded.cols() + static_cast<Eigen::Index>(k)) = pull_loads.col(kept[k]);
   constexpr int kFrequencies = 5;
   MassStateReport reference;
   if (!ReportMassState(setup, s, Eigen::VectorXd::Ones(setup.mesh().num_nodes()), options.time_step,

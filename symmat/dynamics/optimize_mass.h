@@ -48,15 +48,20 @@ struct MassOptimizationOptions {
   double tolerance = 1e-7;
   bool progress = true;  // one line per iteration on stderr
   // Safeguard on validation loads that neither training nor the held-out set uses
-  // (random:501... and bump:501..., num_validation_loads of each; 0: no safeguard). The result is
+  // (random:501... and bump:501..., num_validation_loads of each, and the end loads down_ends:P,
+  // outward:P and, under a rotation, spin:P for each P of validation_end_pulls, reaches other
+  // than the named loads' 25 percent; 0 validation loads: no safeguard). The result is
   // r(t) = MassScale(1 + t (q - 1)) for the largest t = k / num_safeguard_steps (k = n ... 0)
   // at which every validation load's ratio l2_rel(r = 1) / l2_rel(r(t)) is at least
-  // min_validation_ratio (1: no load's acceleration asymmetry grows), the five lowest
-  // eigenfrequencies move by at most max_frequency_change and each validation load's largest |a|
-  // by at most max_acceleration_change (relative; LargestPerLoadAccelerationChange); t = 0 is
-  // r = 1 (BUILD_NOTES.md, "Mass step").
-  int num_validation_loads = 10;
-  double min_validation_ratio = 1.0;
+  // min_validation_ratio, the five lowest eigenfrequencies move by at most max_frequency_change
+  // and each validation load's largest |a| by at most max_acceleration_change (relative;
+  // LargestPerLoadAccelerationChange); t = 0 is r = 1. The defaults were measured on the mass
+  // table's scenes and ten others (BUILD_NOTES.md, "Mass step": the end loads keep the pulls on
+  // the ends, and 0.98 leaves 3% to issue 5's 0.95 for loads the safeguard has not seen).
+  static inline const std::vector<int> kValidationEndPulls = {10, 20, 35, 60};
+  int num_validation_loads = 40;
+  std::vector<int> validation_end_pulls = kValidationEndPulls;
+  double min_validation_ratio = 0.98;
   double max_frequency_change = 0.015;
   double max_acceleration_change = 0.025;
   int num_safeguard_steps = 10;

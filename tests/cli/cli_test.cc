@@ -181,8 +181,8 @@ TEST_F(CliTest, TheGoodBoxSceneRunsAndLeavesOnlyItsOutputs) {
 // load has no force across the mirror plane (only its moment about the plane's normal can be
 // asymmetric); the outward pull on an asymmetric mesh has both.
 TEST_F(CliTest, TheEvaluationReportsEachLoadsResultantAsymmetry) {
-  const RunResult r = RunProgram(
-      kEval, Cuboid() + " --load=down_ends,outward --report=" + Quote(Path("r.json")));
+  const RunResult r =
+      RunProgram(kEval, Cuboid() + " --load=down_ends,outward --report=" + Quote(Path("r.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resultant on the free nodes: asymmetric part"), std::string::npos)
       << r.output;
@@ -369,6 +369,9 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   for (const std::string bad : {"0", "101", "x", "10,,20", "2.5"}) {
     ExpectFailure(kOptimize, Cuboid() + " --end_pull_guards=" + bad + kQuick,
                   {"--end_pull_guards", "not a percentage in 1..100"});
+    ExpectFailure(kOptimize,
+                  Cuboid() + " --optimize_mass --mass_validation_end_pulls=" + bad + kQuick,
+                  {"--mass_validation_end_pulls", "not a percentage in 1..100"});
   }
 }
 

@@ -199,28 +199,35 @@ TEST(OptimizeMass, TheSafeguardKeepsEveryValidationLoadTheFrequenciesAndTheSizeO
   EXPECT_GT((unguarded.r.array() - 1).abs().maxCoeff(), 1e-3);
 
   options.num_validation_loads = 3;
+  options.validation_end_pulls = {20, 60};
   ASSERT_TRUE(OptimizeMass(*scene.setup, s, options, &guarded, &error)) << error;
-  ASSERT_EQ(guarded.validation_loads.size(), 6u);
-  EXPECT_EQ(guarded.validation_loads.front(), "random:501");
-  EXPECT_EQ(guarded.validation_loads.back(), "bump:503");
+  // The seeded loads, then the end loads the mirror has (no spin) beyond the fixed slab.
+  const std::vector<std::string> expected = {
+      "random:501", "random:502",   "random:503",   "bump:501",   "bump:502",
+      "bump:503",   "down_ends:20", "down_ends:60", "outward:20", "outward:60"};
+  ASSERT_EQ(guarded.validation_loads, expected);
+  const int num_validation = static_cast<int>(expected.size());
   // One of t = k / num_safeguard_steps.
   const double k = guarded.step * options.num_safeguard_steps;
   EXPECT_NEAR(k, std::round(k), 1e-12) << guarded.step;
   EXPECT_GE(guarded.step, 0.0);
   EXPECT_LE(guarded.step, 1.0);
   // Checked again from scratch: no validation load worse, frequencies and max |a| kept.
-  Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), 6);
-  for (int j = 0; j < 6; ++j) loads.col(j) = scene.Load(guarded.validation_loads[j]);
+  Eigen::MatrixXd loads(3 * scene.mesh.num_nodes(), num_validation);
+  for (int j = 0; j < num_validation; ++j) loads.col(j) = scene.Load(guarded.validation_loads[j]);
   MassStateReport before, after;
   ASSERT_TRUE(ReportMassState(*scene.setup, s, Eigen::VectorXd::Ones(scene.mesh.num_nodes()), 0.01,
                               loads, 5, &before, &error))
       << error;
   ASSERT_TRUE(ReportMassState(*scene.setup, s, guarded.r, 0.01, loads, 5, &after, &error)) << error;
-  for (int j = 0; j < 6; ++j)
-    EXPECT_LE(after.loads[j].l2_rel, before.loads[j].l2_rel * (1 + 1e-12)) << j;
+  for (int j = 0; j < num_validation; ++j) {
+    EXPECT_GE(before.loads[j].l2_rel / after.loads[j].l2_rel,
+              options.min_validation_ratio * (1 - 1e-12))
+        << guarded.validation_loads[j];
+  }
   EXPECT_LE((after.omega.array() / before.omega.array() - 1).abs().maxCoeff(),
             options.max_frequency_change);
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < num_validation; ++j) {
     EXPECT_LE(std::abs(after.loads[j].max_displacement / before.loads[j].max_displacement - 1),
               options.max_acceleration_change)
         << j;
@@ -275,6 +282,10 @@ TEST(OptimizeMass, RejectsBadOptionsNamingThem) {
   EXPECT_NE(error_of([](MassOptimizationOptions* o) {
               o->max_frequency_change = std::nan("");
             }).find("max_frequency_change"),
+            std::string::npos);
+  EXPECT_NE(error_of([](MassOptimizationOptions* o) {
+              o->validation_end_pulls = {20, 0};
+            }).find("validation_end_pulls"),
             std::string::npos);
 }
 
