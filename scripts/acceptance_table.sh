@@ -4,6 +4,8 @@
 #   scripts/acceptance_table.sh [OUT_DIR] [extra symmat_optimize flags...]          static step
 #   scripts/acceptance_table.sh --mass [OUT_DIR] [extra symmat_optimize flags...]   mass step:
 #       what the mass scale r alone changes in the rest-state accelerations (issue 5's measures)
+# SYMMAT_TABLE_SCENES="scene scene ..." replaces the table's scene list (scripts/table_scenes.sh),
+# e.g. to measure the mass step on scenes its defaults were not chosen on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/table_scenes.sh
@@ -23,6 +25,7 @@ else
   flags=(--optimize_mass)
   summarize=benchmarks/acceptance/summarize_mass.py
 fi
+if [ -n "${SYMMAT_TABLE_SCENES:-}" ]; then read -ra scenes <<< "$SYMMAT_TABLE_SCENES"; fi
 for s in "${scenes[@]}"; do
   echo "== $s" >&2
   "$bin" --scene="scenes/$s.json" --progress=false --report="$out/$s.json" "${flags[@]}" "$@" > "$out/$s.log" 2>&1 ||

@@ -6,10 +6,15 @@
 # below 3000), measured by symmat_eval from the written .vtu, the file an independent FEM would
 # read. Prints one row per case: the optimizer's own held-out median, and the fresh loads' median,
 # worst and count worse.
-#   scripts/fresh_mesh_check.sh [OUT_DIR]        (about a minute on 2 cores)
+#   scripts/fresh_mesh_check.sh [OUT_DIR] [-- extra symmat_optimize flags...]   (about a minute)
+#   e.g. scripts/fresh_mesh_check.sh out/fresh_mass -- --optimize_mass   (adds the mass step's
+#   table: issue 5's measures on the same meshes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-out/fresh_mesh_check}
+out=out/fresh_mesh_check
+if [ $# -gt 0 ] && [ "$1" != "--" ]; then out=$1; shift; fi
+[ $# -gt 0 ] && shift
+flags=("$@")
 mkdir -p "$out"
 bin=build/bin
 [ -x "$bin/symmat_optimize" ] || { echo "build first: bash scripts/run_main.sh (or cmake --build build)"; exit 1; }
@@ -39,7 +44,7 @@ for c in "${CASES[@]}"; do
     { echo "gmsh failed on $name, see $out/$name.gmsh.log" >&2; exit 1; }
   scene=(--mesh="$out/$name.msh" --symmetry="$symmetry" --fix="$fix")
   "$bin/symmat_optimize" "${scene[@]}" --load="$named" --progress=false --output="$out/$name.vtu" \
-    --report="$out/$name.json" > "$out/$name.log" 2>&1 ||
+    --report="$out/$name.json" "${flags[@]}" > "$out/$name.log" 2>&1 ||
     { echo "symmat_optimize failed on $name, see $out/$name.log" >&2; exit 1; }
   "$bin/symmat_eval" "${scene[@]}" --load="$loads" --report="$out/$name.before.json" > /dev/null
   "$bin/symmat_eval" "${scene[@]}" --load="$loads" --material="$out/$name.vtu" \
@@ -47,3 +52,7 @@ for c in "${CASES[@]}"; do
   names+=("$name")
 done
 python3 benchmarks/acceptance/fresh_mesh_table.py "$out" "${names[@]}"
+if [[ " ${flags[*]} " == *" --optimize_mass "* ]]; then
+  echo
+  python3 benchmarks/acceptance/summarize_mass.py "$out" "${names[@]}"
+fi
