@@ -9,6 +9,7 @@
 #include "symmat/dynamics/mass_parameterization.h"
 #include "symmat/dynamics/rest_acceleration.h"
 #include "symmat/fem/dof_map.h"
+#include "symmat/scene/loads_on_free_dofs.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
 namespace symmat {
@@ -68,26 +69,18 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s,
       pulls.push_back(base + ":" + std::to_string(percent));
   }
   Eigen::MatrixXd seeded, pull_loads;
+  std::vector<std::string> kept, skipped;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
                             setup.nodal_volumes(), setup.boundary_areas(), LoadIntegration::kNodal,
                             &seeded, error) ||
-      !DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), LoadIntegration::kNodal, &pull_loads, error)) {
+      !DiscretizeLoadsOnFreeDofs(setup, pulls, LoadIntegration::kNodal, &pull_loads, &kept,
+                                 &skipped, error)) {
     return false;
   }
-  // The end loads that load a free dof (a reach inside the fixed region loads nothing).
-  const Eigen::MatrixXd free_pulls = RestrictRows(setup.dofs(), pull_loads);
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index j = 0; j < pull_loads.cols(); ++j) {
-    if (free_pulls.col(j).squaredNorm() > 0) {
-      kept.push_back(j);
-      result->validation_loads.push_back(pulls[j]);
-    }
-  }
-  Eigen::MatrixXd loads(seeded.rows(), seeded.cols() + static_cast<Eigen::Index>(kept.size()));
+  result->validation_loads.insert(result->validation_loads.end(), kept.begin(), kept.end());
+  Eigen::MatrixXd loads(seeded.rows(), seeded.cols() + pull_loads.cols());
   loads.leftCols(seeded.cols()) = seeded;
-  for (size_t k = 0; k < kept.size(); ++k)
-    loads.col(seeded.cols() + static_cast<Eigen::Index>(k)) = pull_loads.col(kept[k]);
+  loads.rightCols(pull_loads.cols()) = pull_loads;
   constexpr int kFrequencies = 5;
   MassStateReport reference;
   if (!ReportMassState(setup, s, Eigen::VectorXd::Ones(setup.mesh().num_nodes()), options.time_step,

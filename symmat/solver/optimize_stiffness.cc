@@ -14,6 +14,7 @@
 #include "symmat/energy/asymmetry_residual.h"
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
+#include "symmat/scene/loads_on_free_dofs.h"
 #include "symmat/solver/training_set.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
@@ -36,9 +37,8 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
       pulls.push_back("outward:" + std::to_string(percent));
   }
   Eigen::MatrixXd pull_forces, user_forces;
-  if (!DiscretizeNamedLoads(pulls, setup.mesh(), setup.group(), setup.nodal_volumes(),
-                            setup.boundary_areas(), setup.load_integration(), &pull_forces,
-                            error)) {
+  if (!DiscretizeLoadsOnFreeDofs(setup, pulls, setup.load_integration(), &pull_forces, names,
+                                 skipped, error)) {
     *error = "end-pull guards: " + *error;
     return false;
   }
@@ -50,20 +50,9 @@ bool BuildGuardLoads(const StaticSetup& setup, const StiffnessOptimizationOption
   }
   pull_forces = RestrictRows(setup.dofs(), pull_forces);
   user_forces = RestrictRows(setup.dofs(), user_forces);
-  names->clear();
-  skipped->clear();
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index j = 0; j < pull_forces.cols(); ++j) {
-    if (pull_forces.col(j).squaredNorm() > 0) {
-      kept.push_back(j);
-      names->push_back(pulls[j]);
-    } else {
-      skipped->push_back(pulls[j]);
-    }
-  }
   names->insert(names->end(), options.guard_loads.begin(), options.guard_loads.end());
-  guards->resize(pull_forces.rows(), static_cast<Eigen::Index>(names->size()));
-  for (size_t k = 0; k < kept.size(); ++k) guards->col(k) = pull_forces.col(kept[k]);
+  guards->resize(pull_forces.rows(), pull_forces.cols() + user_forces.cols());
+  guards->leftCols(pull_forces.cols()) = pull_forces;
   guards->rightCols(user_forces.cols()) = user_forces;
   return true;
 }
