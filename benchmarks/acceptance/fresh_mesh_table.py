@@ -3,8 +3,6 @@ loads and random:1001..1020, from its report) and, on the fresh loads evaluated 
 before and after (NAME.before.json, NAME.after.json), the median and worst l2_rel reduction and
 how many loads got worse.
   fresh_mesh_table.py FOLDER NAME..."""
-import json
-import os
 import sys
 
 from reports import held_out_loads, markdown_header, markdown_row, read_report, spread
