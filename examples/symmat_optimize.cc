@@ -77,10 +77,17 @@ DEFINE_string(guard_activation, "on_violation",
               "s = 1), on_violation (after an unguarded run, and only if a guard load got more "
               "asymmetric there: a second run from its result then keeps them).");
 DEFINE_int32(lbfgs_memory, 10, "L-BFGS-B: number of correction pairs.");
-DEFINE_double(force_compression, 1e-6,
+DEFINE_double(force_compression, 1e-4,
               "Keep the directions of the training forces that carry a share 1 - this of the "
-              "asymmetry energy at "
-              "s = 1 (0: keep all forces as they are).");
+              "asymmetry energy at s = 1 (0: keep all forces as they are); the others are "
+              "watched (--compression_check_ratio).");
+DEFINE_double(compression_check_ratio, 0.05,
+              "Watch the directions --force_compression left out: when their asymmetry exceeds "
+              "this times the kept forces' at a check, the leading ones join the training set "
+              "and the run goes on (0: no checks).");
+DEFINE_int32(compression_check_interval, 50,
+             "Iterations between the checks of --compression_check_ratio (and one when a run "
+             "ends).");
 DEFINE_bool(precondition, true, "Use the Gauss-Newton diagonal preconditioner (Appendix B).");
 DEFINE_string(train_on_loads, "scene",
               "Train on the named loads beside the modes. Options are: scene (the scene file's "
@@ -194,6 +201,8 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   options->tolerance = FLAGS_tolerance;
   options->precondition = FLAGS_precondition;
   options->force_compression = FLAGS_force_compression;
+  options->compression_check_ratio = FLAGS_compression_check_ratio;
+  options->compression_check_interval = FLAGS_compression_check_interval;
   options->lbfgs_memory = FLAGS_lbfgs_memory;
   options->num_probe_loads = FLAGS_num_probe_loads;
   options->probe_share = FLAGS_probe_share;
@@ -240,6 +249,10 @@ bool ParseOptions(StiffnessOptimizationOptions* options, std::string* error) {
   if (!(FLAGS_force_compression >= 0 && FLAGS_force_compression < 1)) {
     return *error = "--force_compression must be in [0, 1)", false;
   }
+  if (!(FLAGS_compression_check_ratio >= 0) || !std::isfinite(FLAGS_compression_check_ratio))
+    return *error = "--compression_check_ratio must be non-negative", false;
+  if (FLAGS_compression_check_interval < 1)
+    return *error = "--compression_check_interval must be at least 1", false;
   if (!(FLAGS_s_min > 0) || !(FLAGS_s_min <= FLAGS_s_max)) {
     return *error = "--s_min and --s_max: need 0 < s_min <= s_max (got " +
                     std::to_string(FLAGS_s_min) + " and " + std::to_string(FLAGS_s_max) + ")",
@@ -374,6 +387,10 @@ int main(int argc, char** argv) {
       result.training_seconds, result.training.max_kernel_residual, result.summary.iterations,
       result.optimization_seconds);
   std::printf("solver: %s\n", result.summary.message.c_str());
+  std::printf(
+      "directions compression left out: %d moved back; at the result they carry %.4f x the "
+      "kept forces' asymmetry\n",
+      result.compression.num_promoted, result.compression.left_out_ratio);
   if (!result.summary.success)
     std::fprintf(stderr, "warning: the solver stopped early; the best material found is kept\n");
   std::printf("objective %.4e -> %.4e (asymmetry F/F(1) = %.4e, R = %.4e); s in [%.4f, %.4f]\n",
@@ -436,6 +453,8 @@ int main(int argc, char** argv) {
       {"num_forces", result.compression.num_before},
       {"compressed_forces", result.compression.num_after},
       {"compression_kept_share", result.compression.kept_share},
+      {"compression_promoted", result.compression.num_promoted},
+      {"compression_left_out_ratio", result.compression.left_out_ratio},
       {"samples", FLAGS_samples},
       {"force_model", FLAGS_force_model},
       {"probe_integration", FLAGS_probe_integration},

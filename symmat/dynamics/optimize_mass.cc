@@ -169,10 +169,11 @@ bool OptimizeMass(const StaticSetup& setup, const Eigen::VectorXd& s,
   lbfgs.max_iterations = options.max_iterations;
   lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
   if (options.progress) {
-    lbfgs.callback = [&objective](int iteration, double f, double pg, int active) {
+    lbfgs.callback = [&objective](const IterationState& it) {
       const MassObjectiveTerms& t = objective.last_terms();
       std::fprintf(stderr, "mass %4d  J %.6e  F/F1 %.4e  G %.3e  R %.3e  |pg| %.2e  active %d\n",
-                   iteration, f, t.asymmetry, t.fidelity, t.regularizer, pg, active);
+                   it.iteration, it.objective, t.asymmetry, t.fidelity, t.regularizer,
+                   it.projected_gradient_norm, it.num_active_bounds);
       return true;
     };
   }

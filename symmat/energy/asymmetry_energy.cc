@@ -95,7 +95,9 @@ bool AsymmetryEnergy::Initialize(std::string* error) {
 
 bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* error) {
   assembler_->Assemble(s, &K_);
+  factored_s_.resize(0);
   if (!cholesky_.Factorize(K_, error)) return false;
+  factored_s_ = s;
   if (!cholesky_.Solve(F_, &U_, error)) return false;
   Transpose(U_, &Ut_);
   SUt_.noalias() = Ut_ * St_;
@@ -104,6 +106,20 @@ bool AsymmetryEnergy::SolveDisplacements(const Eigen::VectorXd& s, std::string* 
 
 double AsymmetryEnergy::UnnormalizedValue() const {
   return weights_.dot(SUt_.topRows(num_forces_).cwiseAbs2() * row_weights_);
+}
+
+double AsymmetryEnergy::last_asymmetry() const { return UnnormalizedValue() / reference_; }
+
+bool AsymmetryEnergy::ResponseGram(const Eigen::VectorXd& s, const Eigen::MatrixXd& forces,
+                                   Eigen::MatrixXd* gram, std::string* error) {
+  CHECK_EQ(forces.rows(), F_.rows());
+  const bool factored = factored_s_.size() == s.size() && factored_s_ == s;
+  if (!factored && !SolveDisplacements(s, error)) return false;
+  Eigen::MatrixXd U;
+  if (!cholesky_.Solve(forces, &U, error)) return false;
+  const Eigen::MatrixXd SU = S_ * U;
+  *gram = SU.transpose() * row_weights_.asDiagonal() * SU / reference_;
+  return true;
 }
 
 Eigen::VectorXd AsymmetryEnergy::GuardAsymmetries() const {

@@ -57,6 +57,16 @@ class AsymmetryEnergy {
   double last_guard_penalty() const { return guard_penalty_; }
   const Eigen::VectorXd& last_guard_ratios() const { return guard_ratios_; }
 
+  // F(s) / F(1) of the forces alone (no guards) at the s of the last Evaluate().
+  double last_asymmetry() const;
+
+  // The asymmetry Gram matrix of further forces X (num_free by M) at s,
+  // G = Y^T Y / F(1) with Y = W^{1/2} S K(s)^{-1} X: trace(G) is their asymmetry energy in units of
+  // this energy's F(1). One block solve with M columns; at the s of the last Evaluate() it reuses
+  // that factorization.
+  bool ResponseGram(const Eigen::VectorXd& s, const Eigen::MatrixXd& forces, Eigen::MatrixXd* gram,
+                    std::string* error);
+
   // The diagonal of the Gauss-Newton Hessian of F(s)/F(1) at s (Appendix B), estimated with
   // num_probes Rademacher probes: diag(2 J^T J) with E[(J^T v)^2] = diag(J^T J). One block solve
   // with num_probes right-hand sides.
@@ -94,8 +104,9 @@ class AsymmetryEnergy {
   AdjointGather gather_;
   Eigen::SparseMatrix<double> K_;
   SparseCholesky cholesky_;
-  Eigen::MatrixXd U_;         // num_free by (forces + guards): K(s)^{-1} F
-  Eigen::MatrixXd Ut_, SUt_;  // U_^T and (S U_)^T: row i holds force i's dofs / S rows
+  Eigen::VectorXd factored_s_;  // the s of K_ and of cholesky_'s factor
+  Eigen::MatrixXd U_;           // num_free by (forces + guards): K(s)^{-1} F
+  Eigen::MatrixXd Ut_, SUt_;    // U_^T and (S U_)^T: row i holds force i's dofs / S rows
   // The adjoint right-hand sides (transposed, then not), the adjoints and their transpose, kept
   // between evaluations like U_: a fresh num_free by N matrix each time faults its pages in
   // again (14 MB at 100k tets: 0.51 against 0.39 s per evaluation there; BUILD_NOTES.md).

@@ -2,6 +2,7 @@
 target_sources(symmat PRIVATE
   bounded_lbfgs.cc
   compress_training_forces.cc
+  left_out_directions.cc
   optimize_stiffness.cc
   stiffness_safeguard.cc
   training_set.cc)

@@ -118,7 +118,8 @@ SolverSummary MinimizeWithBounds(const ceres::FirstOrderFunction& f, const Eigen
       const double dx = (xs - previous_x).lpNorm<Eigen::Infinity>();
       previous_f = fy;
       previous_x = xs;
-      if (options.callback && !options.callback(summary.iterations, fy, pg, active)) {
+      if (options.callback &&
+          !options.callback(IterationState{summary.iterations, fy, pg, active, xs})) {
         return finish(true, "stopped by the callback");
       }
       if (df <= options.function_tolerance)

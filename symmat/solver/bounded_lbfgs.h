@@ -20,6 +20,16 @@
 
 namespace symmat {
 
+// What the callback sees after an iteration. The objective (and its gradient) was last
+// evaluated at x.
+struct IterationState {
+  int iteration = 0;
+  double objective = 0;
+  double projected_gradient_norm = 0;
+  int num_active_bounds = 0;
+  const Eigen::VectorXd& x;
+};
+
 struct BoundedLbfgsOptions {
   int max_iterations = 500;
   // Wall-clock budget in seconds, checked after every iteration; 0: none.
@@ -31,9 +41,7 @@ struct BoundedLbfgsOptions {
   // Positive diagonal preconditioner (empty: none).
   Eigen::VectorXd preconditioner;
   // Called after every iteration; return false to stop.
-  std::function<bool(int iteration, double objective, double projected_gradient_norm,
-                     int num_active_bounds)>
-      callback;
+  std::function<bool(const IterationState&)> callback;
 };
 
 struct SolverSummary {

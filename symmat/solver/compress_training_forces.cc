@@ -6,7 +6,8 @@
 namespace symmat {
 
 ForceCompression CompressTrainingForces(const Eigen::MatrixXd& responses, double tolerance,
-                                        Eigen::MatrixXd* forces, Eigen::VectorXd* weights) {
+                                        Eigen::MatrixXd* forces, Eigen::VectorXd* weights,
+                                        Eigen::MatrixXd* left_out) {
   CHECK(tolerance >= 0 && tolerance < 1) << "tolerance " << tolerance;
   const Eigen::Index n = forces->cols();
   CHECK_EQ(responses.cols(), n);
@@ -20,8 +21,10 @@ ForceCompression CompressTrainingForces(const Eigen::MatrixXd& responses, double
   Eigen::Index r = 0;
   double kept = 0;
   while (r < n && (tolerance == 0 || kept < (1 - tolerance) * total)) kept += share[r++];
-  const Eigen::MatrixXd V = eig.eigenvectors().rowwise().reverse().leftCols(r);
-  *forces = (*forces) * weights->cwiseSqrt().asDiagonal() * V;
+  const Eigen::MatrixXd V = eig.eigenvectors().rowwise().reverse();
+  const Eigen::MatrixXd X = (*forces) * weights->cwiseSqrt().asDiagonal();
+  if (left_out != nullptr) *left_out = X * V.rightCols(n - r);
+  *forces = X * V.leftCols(r);
   *weights = Eigen::VectorXd::Ones(r);
   info.num_after = static_cast<int>(r);
   info.kept_share = total > 0 ? kept / total : 1.0;

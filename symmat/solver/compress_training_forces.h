@@ -20,13 +20,21 @@ struct ForceCompression {
   int num_before = 0;
   int num_after = 0;
   double kept_share = 1;  // share of F(1) the kept directions carry
+  // Filled by the optimization, which watches the directions left out (left_out_directions.h):
+  // how many of them it moved back into the training set, and their asymmetry at its result
+  // relative to the kept forces' (F = F_kept (1 + left_out_ratio) there).
+  int num_promoted = 0;
+  double left_out_ratio = 0;
 };
 
 // forces: num_free by N (free dofs), weights: N positive weights, responses: Y as above (rows of
 // S by N, the weights already applied). tolerance in [0, 1): 0 keeps every direction (an exact
-// rotation of the training set). Replaces *forces by X V_r and *weights by r ones.
+// rotation of the training set). Replaces *forces by X V_r and *weights by r ones; left_out (if
+// not null) gets the other directions X V_{N-r}, unit weights, so that the two sets together are
+// the whole energy at every s.
 ForceCompression CompressTrainingForces(const Eigen::MatrixXd& responses, double tolerance,
-                                        Eigen::MatrixXd* forces, Eigen::VectorXd* weights);
+                                        Eigen::MatrixXd* forces, Eigen::VectorXd* weights,
+                                        Eigen::MatrixXd* left_out = nullptr);
 
 }  // namespace symmat
 

@@ -1,8 +1,10 @@
 #include "symmat/solver/optimize_stiffness.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -15,6 +17,7 @@
 #include "symmat/energy/regularizer.h"
 #include "symmat/energy/static_objective.h"
 #include "symmat/scene/loads_on_free_dofs.h"
+#include "symmat/solver/left_out_directions.h"
 #include "symmat/solver/training_set.h"
 #include "symmat/symmetry/symmetric_loads.h"
 
@@ -73,8 +76,7 @@ class TrustRegionProgress : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
     objective_ = IterateObjective(it, objective_);
     if (it.iteration > 10 && it.iteration % 10 != 0) return ceres::SOLVER_CONTINUE;
-    const int active =
-        static_cast<int>((s_->array() <= s_min_ || s_->array() >= s_max_).count());
+    const int active = static_cast<int>((s_->array() <= s_min_ || s_->array() >= s_max_).count());
     std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s%s\n",
                  it.iteration, objective_, it.gradient_max_norm, active,
                  it.cumulative_time_in_seconds, it.step_is_successful ? "" : "  (step rejected)");
@@ -156,30 +158,32 @@ const AsymmetryOperator& TrainingOperator(const StaticSetup& setup, TrainingSamp
   return setup.node_operator();
 }
 
-// L-BFGS-B on F/F(1) + w_r R (+ w_g P with guard loads) from *s, within max_seconds (0: no
-// limit); the progress lines number the iterations from first_iteration and time them from
-// opt_start.
+// L-BFGS-B on F/F(1) + w_r R (+ w_g P with guard loads) from *s, for at most max_iterations
+// within max_seconds (0: no limit), stopped early when keep_going (if set) returns false; the
+// progress lines number the iterations from first_iteration and time them from opt_start.
 SolverSummary RunLbfgsb(AsymmetryEnergy& energy, const Regularizer& regularizer,
                         const StiffnessOptimizationOptions& options,
                         const Eigen::VectorXd& preconditioner,
                         std::chrono::steady_clock::time_point opt_start, int first_iteration,
-                        double max_seconds, Eigen::VectorXd* s) {
+                        int max_iterations, double max_seconds,
+                        const std::function<bool(const IterationState&)>& keep_going,
+                        Eigen::VectorXd* s) {
   BoundedLbfgsOptions lbfgs;
-  lbfgs.max_iterations = options.max_iterations;
+  lbfgs.max_iterations = max_iterations;
   lbfgs.max_seconds = max_seconds;
   lbfgs.memory = options.lbfgs_memory;
   lbfgs.function_tolerance = lbfgs.step_tolerance = lbfgs.gradient_tolerance = options.tolerance;
   lbfgs.preconditioner = preconditioner;
-  if (options.progress) {
+  const bool progress = options.progress;
+  lbfgs.callback = [=](const IterationState& it) {
     // Every iteration up to 10, then every 10th.
-    lbfgs.callback = [opt_start, first_iteration](int iteration, double objective, double pg,
-                                                  int active) {
-      if (iteration > 10 && iteration % 10 != 0) return true;
+    if (progress && (it.iteration <= 10 || it.iteration % 10 == 0)) {
       std::fprintf(stderr, "  iter %4d  objective %.6e  |proj g| %.3e  active bounds %6d  %.2f s\n",
-                   first_iteration + iteration, objective, pg, active, SecondsSince(opt_start));
-      return true;
-    };
-  }
+                   first_iteration + it.iteration, it.objective, it.projected_gradient_norm,
+                   it.num_active_bounds, SecondsSince(opt_start));
+    }
+    return !keep_going || keep_going(it);
+  };
   const StaticObjective objective(&energy, &regularizer, options.weight_reg);
   const int num_tets = static_cast<int>(s->size());
   const Eigen::VectorXd lower = Eigen::VectorXd::Constant(num_tets, options.s_min);
@@ -192,17 +196,98 @@ SolverSummary RunLbfgsb(AsymmetryEnergy& energy, const Regularizer& regularizer,
 }
 
 // Appends a second run to *first: the counts add up, the history continues with the second run's
-// initial value (the objective it minimizes differs), the message and success are the second's.
-void AppendRun(const SolverSummary& second, SolverSummary* first) {
+// initial value (the objective it minimizes differs), the message and success are the second's,
+// after `label`.
+void AppendRun(const SolverSummary& second, const std::string& label, SolverSummary* first) {
   first->iterations += second.iterations;
   first->evaluations += second.evaluations;
   first->final_objective = second.final_objective;
-  first->objective_history.insert(first->objective_history.end(),
-                                  second.objective_history.begin(),
+  first->objective_history.insert(first->objective_history.end(), second.objective_history.begin(),
                                   second.objective_history.end());
   first->seconds += second.seconds;
   first->success = second.success;
-  first->message = "with the guards on: " + second.message;
+  first->message = label + second.message;
+}
+
+using EnergyMaker = std::function<std::unique_ptr<AsymmetryEnergy>()>;
+
+// What is left of options.max_seconds since opt_start, for BoundedLbfgsOptions::max_seconds:
+// 0 (no limit) without a budget, and never 0 or below with one, so that a run that starts out of
+// time stops after its first iteration.
+double SecondsLeft(const StiffnessOptimizationOptions& options,
+                   std::chrono::steady_clock::time_point opt_start) {
+  if (options.max_seconds <= 0) return 0;
+  return std::max(options.max_seconds - SecondsSince(opt_start), 1e-9);
+}
+
+bool TimeLeft(const StiffnessOptimizationOptions& options,
+              std::chrono::steady_clock::time_point opt_start) {
+  return options.max_seconds <= 0 || SecondsSince(opt_start) < options.max_seconds;
+}
+
+// L-BFGS-B from result->s on *energy, within one budget of options.max_iterations, watching the
+// directions compression left out (left_out_directions.h): a run stops at a check
+// (every compression_check_interval iterations) that finds them above compression_check_ratio of
+// the kept forces' asymmetry, or ends on its own and is checked at its result. Then the leading
+// ones join result->training, *energy is made again by make_energy, and the run goes on from
+// its iterate; *summary gets the runs, appended.
+bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<AsymmetryEnergy>* energy,
+                        LeftOutDirections* left_out, const Regularizer& regularizer,
+                        const StiffnessOptimizationOptions& options,
+                        const Eigen::VectorXd& preconditioner,
+                        std::chrono::steady_clock::time_point opt_start, int first_iteration,
+                        StiffnessOptimizationResult* result, SolverSummary* summary,
+                        std::string* error) {
+  const double max_ratio = options.compression_check_ratio;
+  const bool watch = max_ratio > 0 && left_out->size() > 0;
+  const int interval = std::max(1, options.compression_check_interval);
+  int used = 0;
+  for (bool first_run = true;; first_run = false) {
+    bool exceeded = false;
+    std::string check_error;
+    const auto check = [&](const IterationState& it) {
+      if (!watch || it.iteration % interval != 0) return true;
+      if (!left_out->Measure(**energy, it.x, &check_error)) return false;
+      exceeded = left_out->ratio() > max_ratio;
+      return !exceeded;
+    };
+    const double seconds_left = SecondsLeft(options, opt_start);
+    const SolverSummary run =
+        RunLbfgsb(**energy, regularizer, options, preconditioner, opt_start, first_iteration + used,
+                  options.max_iterations - used, seconds_left, check, &result->s);
+    if (!check_error.empty()) {
+      *error = "measuring the directions compression left out: " + check_error;
+      return false;
+    }
+    if (first_run) {
+      *summary = run;
+    } else {
+      AppendRun(run, "with directions compression had left out: ", summary);
+    }
+    used += run.iterations;
+    if (!watch) return true;
+    if (!exceeded) {
+      if (!left_out->Measure(**energy, result->s, error)) return false;
+      exceeded = left_out->ratio() > max_ratio;
+    }
+    const bool time_left = TimeLeft(options, opt_start);
+    if (!exceeded || !run.success || used >= options.max_iterations || !time_left) return true;
+    const double ratio = left_out->ratio();
+    // Down to half the allowed ratio, so that the next check does not come at once.
+    const int moved =
+        left_out->PromoteInto(0.5 * max_ratio, &result->training.F, &result->training.weights);
+    result->compression.num_promoted += moved;
+    if (options.progress) {
+      std::fprintf(stderr,
+                   "  compression: at iteration %d the directions left out carry %.3f x the kept "
+                   "forces' asymmetry; %d of them join the training set (%d forces)\n",
+                   first_iteration + used, ratio, moved,
+                   static_cast<int>(result->training.F.cols()));
+    }
+    energy->reset();  // one factorization in memory at a time
+    *energy = make_energy();
+    if (!(*energy)->Initialize(error)) return false;
+  }
 }
 
 // GuardActivation::kOnViolation, after the unguarded run that left result->s: the hinge is
@@ -211,18 +296,16 @@ void AppendRun(const SolverSummary& second, SolverSummary* first) {
 // guarded objective from the better start of the two: that result, or s = 1 when the hinge
 // makes it worse than s = 1 (a short first run can leave a guard load several times as
 // asymmetric).
-bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer,
+bool ContinueWithGuards(const EnergyMaker& make_guarded, std::unique_ptr<AsymmetryEnergy>* guarded,
+                        LeftOutDirections* left_out, const Regularizer& regularizer,
                         const StiffnessOptimizationOptions& options,
                         const Eigen::VectorXd& preconditioner,
                         std::chrono::steady_clock::time_point opt_start,
                         StiffnessOptimizationResult* result, std::string* error) {
   double value;
-  if (!guarded.Evaluate(result->s, &value, nullptr, error)) return false;
-  const double worst_ratio = guarded.last_guard_ratios().maxCoeff();
-  // What is left of the budget (0 in BoundedLbfgsOptions means no limit).
-  const double seconds_left =
-      options.max_seconds > 0 ? options.max_seconds - SecondsSince(opt_start) : 0;
-  const bool time_left = options.max_seconds <= 0 || seconds_left > 0;
+  if (!(*guarded)->Evaluate(result->s, &value, nullptr, error)) return false;
+  const double worst_ratio = (*guarded)->last_guard_ratios().maxCoeff();
+  const bool time_left = TimeLeft(options, opt_start);
   if (!result->summary.success || !time_left || !(worst_ratio > 1.0)) return true;
   result->guards_activated = true;
   result->guard_activation_iteration = result->summary.iterations;
@@ -230,12 +313,15 @@ bool ContinueWithGuards(AsymmetryEnergy& guarded, const Regularizer& regularizer
   result->guards_restarted = guarded_objective > result->summary.initial_objective;
   if (result->guards_restarted) result->s.setOnes();
   if (options.progress) {
-    std::fprintf(stderr, "  guards on (the most asymmetric guard load is at %.3f x A(1)), from %s\n",
+    std::fprintf(stderr,
+                 "  guards on (the most asymmetric guard load is at %.3f x A(1)), from %s\n",
                  worst_ratio, result->guards_restarted ? "s = 1" : "the unguarded result");
   }
-  AppendRun(RunLbfgsb(guarded, regularizer, options, preconditioner, opt_start,
-                      result->summary.iterations, seconds_left, &result->s),
-            &result->summary);
+  SolverSummary guarded_runs;
+  if (!RunWatchingLeftOut(make_guarded, guarded, left_out, regularizer, options, preconditioner,
+                          opt_start, result->summary.iterations, result, &guarded_runs, error))
+    return false;
+  AppendRun(guarded_runs, "with the guards on: ", &result->summary);
   return true;
 }
 
@@ -270,10 +356,12 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   const auto start = std::chrono::steady_clock::now();
   const AsymmetryOperator& op = TrainingOperator(setup, options.samples);
   const Eigen::SparseMatrix<double> S_free = RestrictColumns(setup.dofs(), op.S);
-  if (!BuildTrainingSet(setup, op, S_free, options, &result->training, &result->compression,
-                        error)) {
+  Eigen::MatrixXd left_out_forces;
+  if (!BuildTrainingSet(setup, op, S_free, options, &result->training, &result->compression, error,
+                        &left_out_forces)) {
     return false;
   }
+  LeftOutDirections left_out(std::move(left_out_forces));
   result->training_seconds = SecondsSince(start);
 
   const auto opt_start = std::chrono::steady_clock::now();
@@ -286,9 +374,9 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
   const bool guards_later = guards.cols() > 0 && options.guard_weight > 0 &&
                             options.guard_activation == GuardActivation::kOnViolation;
   auto make_energy = [&](bool with_guards) {
-    auto energy = std::make_unique<AsymmetryEnergy>(setup.mesh(), &setup.assembler(), S_free,
-                                                    op.row_weights, result->training.F,
-                                                    result->training.weights);
+    auto energy =
+        std::make_unique<AsymmetryEnergy>(setup.mesh(), &setup.assembler(), S_free, op.row_weights,
+                                          result->training.F, result->training.weights);
     if (with_guards) energy->SetGuardLoads(guards, options.guard_weight);
     return energy;
   };
@@ -313,15 +401,18 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
       preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
                        Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
     }
-    result->summary = RunLbfgsb(*energy, regularizer, options, preconditioner, opt_start, 0,
-                                options.max_seconds, &result->s);
+    const bool guards_now = guards.cols() > 0 && !guards_later;
+    if (!RunWatchingLeftOut([&] { return make_energy(guards_now); }, &energy, &left_out,
+                            regularizer, options, preconditioner, opt_start, 0, result,
+                            &result->summary, error))
+      return false;
     if (guards_later) {
       // One factorization in memory at a time: the unguarded energy goes first.
       energy.reset();
       energy = make_energy(true);
       if (!energy->Initialize(error)) return false;
-      if (!ContinueWithGuards(*energy, regularizer, options, preconditioner, opt_start, result,
-                              error))
+      if (!ContinueWithGuards([&] { return make_energy(true); }, &energy, &left_out, regularizer,
+                              options, preconditioner, opt_start, result, error))
         return false;
     }
   }
@@ -334,6 +425,8 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
       result->final_guard_penalty = energy->last_guard_penalty();
       result->final_asymmetry -= options.guard_weight * result->final_guard_penalty;
       result->final_regularizer = regularizer.Value(result->s);
+      if (left_out.Measure(*energy, result->s, &ignored))
+        result->compression.left_out_ratio = left_out.ratio();
     }
   };
   // The optimization's time counts the safeguard, not the evaluations of the final values.

@@ -107,7 +107,13 @@ struct StiffnessOptimizationOptions {
   int preconditioner_probes = 16;
   // Keep only the directions of the training set that carry a share 1 - force_compression of
   // F(1) (CompressTrainingForces); 0 keeps all (an exact rotation of the set).
-  double force_compression = 1e-6;
+  double force_compression = 1e-4;
+  // Watch the directions compression left out (left_out_directions.h): every
+  // compression_check_interval iterations of L-BFGS-B and when a run ends, their asymmetry is
+  // measured at the iterate; above compression_check_ratio times the kept forces', the leading
+  // ones join the training set and the run goes on from there (0: no checks).
+  double compression_check_ratio = 0.05;
+  int compression_check_interval = 50;
   // Extra training loads (3 #V by L nodal forces), e.g. the scene's known loads (paper 5.4),
   // with their group's share known_share. Within the group each is weighted like the probe
   // loads, by 1 / |u_i(1)|^2 (it counts by its squared relative asymmetry), or, with

@@ -85,7 +85,8 @@ std::vector<std::string> SmoothProbeLoadNames(int count) {
 bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
                       const Eigen::SparseMatrix<double>& S_free,
                       const StiffnessOptimizationOptions& options, TrainingForces* training,
-                      ForceCompression* compression, std::string* error) {
+                      ForceCompression* compression, std::string* error,
+                      Eigen::MatrixXd* left_out) {
   TrainingForces modes;
   if (!ComputeTrainingForces(setup.assembler(), S_free, op.row_weights, setup.FreeDofVolumes(),
                              options.training, &modes, error)) {
@@ -122,7 +123,9 @@ bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
   *compression = ForceCompression{num_forces, num_forces, 1.0};
   if (options.force_compression > 0) {
     *compression = CompressTrainingForces(responses, options.force_compression, &training->F,
-                                          &training->weights);
+                                          &training->weights, left_out);
+  } else if (left_out != nullptr) {
+    left_out->resize(training->F.rows(), 0);
   }
   training->eigenvalues = modes.eigenvalues;
   training->max_kernel_residual = modes.max_kernel_residual;

@@ -39,11 +39,13 @@ std::vector<std::string> SmoothProbeLoadNames(int count);
 // balance_probes, num_smooth_probe_loads, smooth_probe_share, known_loads, known_share,
 // known_weights_by_asymmetry and force_compression.
 // *training gets the compressed forces and weights (free dofs by forces) and the modes'
-// eigenvalues, kernel residual and dof count.
+// eigenvalues, kernel residual and dof count; *left_out (if not null) the directions the
+// compression left out (CompressTrainingForces).
 bool BuildTrainingSet(const StaticSetup& setup, const AsymmetryOperator& op,
                       const Eigen::SparseMatrix<double>& S_free,
                       const StiffnessOptimizationOptions& options, TrainingForces* training,
-                      ForceCompression* compression, std::string* error);
+                      ForceCompression* compression, std::string* error,
+                      Eigen::MatrixXd* left_out = nullptr);
 
 }  // namespace symmat
 

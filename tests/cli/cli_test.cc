@@ -349,6 +349,11 @@ TEST_F(CliTest, UnknownFlagsAndFlagValuesAreRejectedNamingTheFlag) {
   ExpectFailure(kOptimize, Cuboid() + " --vtu_encoding=zip" + kQuick, {"--vtu_encoding", "zip"});
   ExpectFailure(kEval, Cuboid() + " --blas_threads=0", {"--blas_threads"});
   ExpectFailure(kOptimize, Cuboid() + " --time_limit=-1" + kQuick, {"--time_limit"});
+  ExpectFailure(kOptimize, Cuboid() + " --force_compression=1" + kQuick, {"--force_compression"});
+  ExpectFailure(kOptimize, Cuboid() + " --compression_check_ratio=-0.1" + kQuick,
+                {"--compression_check_ratio"});
+  ExpectFailure(kOptimize, Cuboid() + " --compression_check_interval=0" + kQuick,
+                {"--compression_check_interval"});
   ExpectFailure(kOptimize, Cuboid() + " --mass_samples=surface" + kQuick,
                 {"--mass_samples", "surface"});
   ExpectFailure(kEval, Cuboid() + " --constraints=glue", {"--constraints", "glue"});
@@ -586,6 +591,11 @@ TEST_F(CliTest, TheReportGivesEveryLoadsComplianceRatioAndNoneIsBelowOne) {
   for (const char* key : {"step", "validation_loads", "validation_worst_ratio", "worse_at_optimum"})
     EXPECT_TRUE(report["safeguard"].contains(key)) << key;
   EXPECT_GT(ratios[2], 1.0);  // the optimizer did soften something
+  // The compression and its watch: the directions moved back and what the rest carry.
+  const nlohmann::json& training = report["training"];
+  EXPECT_GE(training.at("compression_promoted").get<int>(), 0);
+  EXPECT_GE(training.at("compression_left_out_ratio").get<double>(), 0.0);
+  EXPECT_LE(training.at("compressed_forces").get<int>(), training.at("num_forces").get<int>());
 }
 
 // A named load that is also a held-out seed is trained on: it is reported once, not held out.

@@ -181,6 +181,35 @@ TEST(AsymmetryEnergy, IsUnchangedWhenTheTrainingForcesAreRecomputedInScaledUnits
   EXPECT_LT((g1 - g0).norm(), 1e-6 * g0.norm());
 }
 
+TEST(AsymmetryEnergy, ResponseGramOfFurtherForcesIsTheirAsymmetryInThisEnergysUnits) {
+  EnergyScene scene;
+  ASSERT_TRUE(scene.energy);
+  const AsymmetryOperator& op = scene.setup->volume_operator();
+  // Two further forces: combinations of the training forces, so that they have asymmetry.
+  Eigen::MatrixXd further(scene.training.F.rows(), 2);
+  further << scene.training.F.col(1) - scene.training.F.col(4), scene.training.F.col(2);
+  AsymmetryEnergy alone(scene.mesh, &scene.setup->assembler(), scene.S_free, op.row_weights,
+                        further, Eigen::VectorXd::Ones(2));
+  std::string error;
+  ASSERT_TRUE(alone.Initialize(&error)) << error;
+  const Eigen::VectorXd s = RandomInterior(scene.num_tets(), 71, 0.05, 1.0);
+  const double expected =
+      Value(&alone, s) * alone.reference_value() / scene.energy->reference_value();
+  // At the s the energy was last evaluated at (its factorization reused) and at another one.
+  const double value = Value(scene.energy.get(), s);
+  EXPECT_NEAR(scene.energy->last_asymmetry(), value, 1e-14);
+  Eigen::MatrixXd gram;
+  ASSERT_TRUE(scene.energy->ResponseGram(s, further, &gram, &error)) << error;
+  ASSERT_EQ(gram.rows(), 2);
+  EXPECT_NEAR(gram.trace(), expected, 1e-10 * expected);
+  EXPECT_NEAR(gram(0, 1), gram(1, 0), 1e-12 * gram.trace());
+  Value(scene.energy.get(), Eigen::VectorXd::Ones(scene.num_tets()));
+  ASSERT_TRUE(scene.energy->ResponseGram(s, further, &gram, &error)) << error;
+  EXPECT_NEAR(gram.trace(), expected, 1e-10 * expected);
+  // ... and the kept forces' own asymmetry is now the one at s again.
+  EXPECT_NEAR(scene.energy->last_asymmetry(), value, 1e-12 * value);
+}
+
 TEST(AsymmetryEnergy, ReportsAStiffnessThatIsNotPositiveDefinite) {
   EnergyScene scene;
   ASSERT_TRUE(scene.energy);

@@ -209,9 +209,13 @@ TEST(MinimizeWithBounds, StopsWhenTheCallbackSaysSo) {
   x << -1.2, 1;
   BoundedLbfgsOptions options = Tight();
   int calls = 0;
-  options.callback = [&](int iteration, double, double, int) {
+  options.callback = [&](const IterationState& it) {
     ++calls;
-    return iteration < 3;
+    // The state names the iterate the objective was evaluated at.
+    double value = 0;
+    EXPECT_TRUE(f.Evaluate(it.x.data(), &value, nullptr));
+    EXPECT_EQ(value, it.objective);
+    return it.iteration < 3;
   };
   const SolverSummary summary =
       MinimizeWithBounds(f, Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2), options, &x);
@@ -312,8 +316,8 @@ TEST(MinimizeWithBounds, AFailureDuringIterationKIsReportedAfterKMinusOneComplet
     f.k = k;
     f.completed = &completed;
     BoundedLbfgsOptions options = Tight();
-    options.callback = [&](int iteration, double, double, int) {
-      completed = iteration;
+    options.callback = [&](const IterationState& it) {
+      completed = it.iteration;
       return true;
     };
     Eigen::VectorXd x(2);

@@ -58,5 +58,25 @@ TEST(CompressTrainingForces, KeepsTheFewestDirectionsThatCarryTheShare) {
   EXPECT_LE(CompressTrainingForces(p.Responses(), 1e-2, &F, &w).num_after, 2);
 }
 
+TEST(CompressTrainingForces, TheLeftOutDirectionsCompleteTheEnergyAtEveryResponseMap) {
+  Problem p;
+  Eigen::MatrixXd F = p.F, left_out;
+  Eigen::VectorXd w = p.w;
+  const ForceCompression info = CompressTrainingForces(p.Responses(), 0.3, &F, &w, &left_out);
+  ASSERT_LT(info.num_after, 8);
+  EXPECT_EQ(left_out.rows(), 30);
+  EXPECT_EQ(left_out.cols(), 8 - info.num_after);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(left_out.cols());
+  // At s = 1 they carry what the kept ones do not.
+  const double total = Energy(p.A1, p.F, p.w);
+  EXPECT_NEAR(Energy(p.A1, left_out, ones), (1 - info.kept_share) * total, 1e-10 * total);
+  // Under other maps (other s) kept + left out is still the whole energy.
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Random(12, 30);
+    const double whole = Energy(A, p.F, p.w);
+    EXPECT_NEAR(Energy(A, F, w) + Energy(A, left_out, ones), whole, 1e-10 * whole);
+  }
+}
+
 }  // namespace
 }  // namespace symmat

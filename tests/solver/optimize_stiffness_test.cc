@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "symmat/energy/asymmetry_energy.h"
 #include "symmat/fem/fixed_regions.h"
 #include "symmat/scene/evaluate_loads.h"
 #include "symmat/scene/scene_config.h"
+#include "symmat/solver/training_set.h"
 #include "symmat/symmetry/load_resultant.h"
 #include "symmat/symmetry/parse_symmetry.h"
 #include "symmat/symmetry/symmetric_loads.h"
@@ -94,13 +96,90 @@ TEST(OptimizeStiffness, LowersTheObjectiveAndTheAsymmetryOfHeldOutLoads) {
   EXPECT_NEAR(result.final_asymmetry + options.weight_reg * result.final_regularizer +
                   options.guard_weight * result.final_guard_penalty,
               result.summary.final_objective, 1e-9);
-  EXPECT_EQ(result.training.F.cols(), 10 + 5);  // modes and probe loads
+  // Modes and probe loads, compressed, with the directions moved back during the run.
+  EXPECT_EQ(result.compression.num_before, 10 + 5);
+  EXPECT_EQ(result.training.F.cols(),
+            result.compression.num_after + result.compression.num_promoted);
   const std::vector<double> before = HeldOutAsymmetry(c, Eigen::VectorXd::Ones(c.mesh.num_tets()));
   const std::vector<double> after = HeldOutAsymmetry(c, result.s);
   for (size_t j = 0; j < before.size(); ++j) {
     EXPECT_LT(after[j], before[j])
         << "held-out load " << j << ": " << before[j] << " -> " << after[j];
   }
+}
+
+// F(s) / F(1) of the whole training set (no compression) and of the kept one at s, both in
+// units of the whole set's F(1).
+struct WholeAndKept {
+  double whole = 0, kept = 0;
+};
+WholeAndKept AsymmetryOfTheSets(const Cuboid& c, const StiffnessOptimizationOptions& options,
+                                const StiffnessOptimizationResult& result) {
+  const AsymmetryOperator& op = c.setup->volume_operator();
+  const Eigen::SparseMatrix<double> S_free = RestrictColumns(c.setup->dofs(), op.S);
+  StiffnessOptimizationOptions whole_options = options;
+  whole_options.force_compression = 0;
+  TrainingForces whole;
+  ForceCompression unused;
+  std::string error;
+  EXPECT_TRUE(BuildTrainingSet(*c.setup, op, S_free, whole_options, &whole, &unused, &error))
+      << error;
+  AsymmetryEnergy whole_energy(c.mesh, &c.setup->assembler(), S_free, op.row_weights, whole.F,
+                               whole.weights);
+  AsymmetryEnergy kept_energy(c.mesh, &c.setup->assembler(), S_free, op.row_weights,
+                              result.training.F, result.training.weights);
+  EXPECT_TRUE(whole_energy.Initialize(&error)) << error;
+  EXPECT_TRUE(kept_energy.Initialize(&error)) << error;
+  WholeAndKept values;
+  EXPECT_TRUE(whole_energy.Evaluate(result.s, &values.whole, nullptr, &error)) << error;
+  EXPECT_TRUE(kept_energy.Evaluate(result.s, &values.kept, nullptr, &error)) << error;
+  values.kept *= kept_energy.reference_value() / whole_energy.reference_value();
+  return values;
+}
+
+TEST(OptimizeStiffness, MovesTheDirectionsCompressionLeftOutBackWhenTheyGrow) {
+  const Cuboid c;
+  ASSERT_TRUE(c.setup);
+  // A coarse compression: the directions left out carry 5% of F(1) at s = 1, so as the kept
+  // ones fall they soon carry more than 5% of those.
+  StiffnessOptimizationOptions options = FastOptions(40);
+  options.force_compression = 0.05;
+  options.compression_check_ratio = 0.05;
+  options.compression_check_interval = 5;
+  options.end_pull_guards.clear();
+  StiffnessOptimizationResult watched;
+  std::string error;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &watched, &error)) << error;
+  EXPECT_TRUE(watched.summary.success) << watched.summary.message;
+  EXPECT_GT(watched.compression.num_promoted, 0);
+  EXPECT_LT(watched.compression.num_after + watched.compression.num_promoted, 15);
+  EXPECT_EQ(watched.training.F.cols(),
+            watched.compression.num_after + watched.compression.num_promoted);
+  // One budget for the runs, whose histories follow one another.
+  EXPECT_LE(watched.summary.iterations, options.max_iterations);
+  EXPECT_NE(watched.summary.message.find("left out"), std::string::npos)
+      << watched.summary.message;
+  ExpectWithinBounds(watched.s, options);
+  // The reported ratio is the true one: the whole set's asymmetry is the kept set's times
+  // 1 + ratio at the result.
+  const WholeAndKept sets = AsymmetryOfTheSets(c, options, watched);
+  EXPECT_NEAR(sets.whole, sets.kept * (1 + watched.compression.left_out_ratio),
+              1e-9 * sets.whole);
+
+  // Unwatched, the same compression leaves the directions out for good, and they end up
+  // carrying more than the watch allows.
+  options.compression_check_ratio = 0;
+  StiffnessOptimizationResult unwatched;
+  ASSERT_TRUE(OptimizeStiffness(*c.setup, options, &unwatched, &error)) << error;
+  EXPECT_EQ(unwatched.compression.num_promoted, 0);
+  EXPECT_EQ(unwatched.summary.iterations, options.max_iterations);
+  EXPECT_GT(unwatched.compression.left_out_ratio, 0.05);
+  const WholeAndKept unwatched_sets = AsymmetryOfTheSets(c, options, unwatched);
+  EXPECT_NEAR(unwatched_sets.whole,
+              unwatched_sets.kept * (1 + unwatched.compression.left_out_ratio),
+              1e-9 * unwatched_sets.whole);
+  // What the watch buys: the whole training set ends less asymmetric.
+  EXPECT_LT(sets.whole, unwatched_sets.whole);
 }
 
 TEST(OptimizeStiffness, AGuardLoadDoesNotGetMoreAsymmetric) {
