@@ -5,6 +5,12 @@
 
 namespace symmat {
 
+void DirectionsByShare(const Eigen::MatrixXd& gram, Eigen::MatrixXd* V, Eigen::VectorXd* shares) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+  *shares = eig.eigenvalues().reverse().cwiseMax(0.0);
+  *V = eig.eigenvectors().rowwise().reverse();
+}
+
 ForceCompression CompressTrainingForces(const Eigen::MatrixXd& responses, double tolerance,
                                         Eigen::MatrixXd* forces, Eigen::VectorXd* weights,
                                         Eigen::MatrixXd* left_out) {
@@ -14,14 +20,13 @@ ForceCompression CompressTrainingForces(const Eigen::MatrixXd& responses, double
   CHECK_EQ(weights->size(), n);
   ForceCompression info;
   info.num_before = static_cast<int>(n);
-  // Y^T Y is N x N: its eigenvectors are the right singular vectors of Y.
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(responses.transpose() * responses);
-  const Eigen::VectorXd share = eig.eigenvalues().reverse().cwiseMax(0.0);  // decreasing
+  Eigen::MatrixXd V;
+  Eigen::VectorXd share;
+  DirectionsByShare(responses.transpose() * responses, &V, &share);
   const double total = share.sum();
   Eigen::Index r = 0;
   double kept = 0;
   while (r < n && (tolerance == 0 || kept < (1 - tolerance) * total)) kept += share[r++];
-  const Eigen::MatrixXd V = eig.eigenvectors().rowwise().reverse();
   const Eigen::MatrixXd X = (*forces) * weights->cwiseSqrt().asDiagonal();
   if (left_out != nullptr) *left_out = X * V.rightCols(n - r);
   *forces = X * V.leftCols(r);

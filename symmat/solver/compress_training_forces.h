@@ -29,6 +29,11 @@ struct ForceCompression {
   double left_out_ratio = 0;
 };
 
+// The eigenvectors of a Gram matrix Y^T Y (the right singular vectors of Y) as the columns of *V,
+// in decreasing order of their eigenvalues, which *shares gets (clamped at 0): for forces X whose
+// responses are Y, column k of X V carries shares[k] of their energy |Y|_F^2.
+void DirectionsByShare(const Eigen::MatrixXd& gram, Eigen::MatrixXd* V, Eigen::VectorXd* shares);
+
 // forces: num_free by N (free dofs), weights: N positive weights, responses: Y as above (rows of
 // S by N, the weights already applied). tolerance in [0, 1): 0 keeps every direction (an exact
 // rotation of the training set). Replaces *forces by X V_r and *weights by r ones; left_out (if

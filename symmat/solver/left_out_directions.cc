@@ -3,7 +3,8 @@
 #include <limits>
 
 #include <glog/logging.h>
-#include <Eigen/Eigenvalues>
+
+#include "symmat/solver/compress_training_forces.h"
 
 namespace symmat {
 
@@ -27,14 +28,14 @@ int LeftOutDirections::PromoteInto(double target_ratio, Eigen::MatrixXd* forces,
   CHECK_EQ(gram_.rows(), forces_.cols()) << "Measure() first";
   CHECK_EQ(forces->rows(), forces_.rows());
   const Eigen::Index m = forces_.cols();
-  // Y^T Y is M x M: its eigenvectors are the combinations of the directions that carry their
-  // asymmetry at s, in the order of their shares (as in CompressTrainingForces).
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram_);
-  const Eigen::VectorXd share = eig.eigenvalues().reverse().cwiseMax(0.0);
+  // The combinations of the directions that carry their asymmetry at s, most first.
+  Eigen::MatrixXd V;
+  Eigen::VectorXd share;
+  DirectionsByShare(gram_, &V, &share);
   double rest = share.sum();
   Eigen::Index k = 0;
   while (k < m && rest > target_ratio * kept_) rest -= share[k++];
-  const Eigen::MatrixXd rotated = forces_ * eig.eigenvectors().rowwise().reverse();
+  const Eigen::MatrixXd rotated = forces_ * V;
   const Eigen::Index n = forces->cols();
   forces->conservativeResize(Eigen::NoChange, n + k);
   forces->rightCols(k) = rotated.leftCols(k);
