@@ -69,12 +69,12 @@ bool Safeguard(const StaticSetup& setup, const Eigen::VectorXd& s,
       pulls.push_back(base + ":" + std::to_string(percent));
   }
   Eigen::MatrixXd seeded, pull_loads;
-  std::vector<std::string> kept, skipped;
+  std::vector<std::string> kept;
   if (!DiscretizeNamedLoads(result->validation_loads, setup.mesh(), setup.group(),
                             setup.nodal_volumes(), setup.boundary_areas(), LoadIntegration::kNodal,
                             &seeded, error) ||
       !DiscretizeLoadsOnFreeDofs(setup, pulls, LoadIntegration::kNodal, &pull_loads, &kept,
-                                 &skipped, error)) {
+                                 /*skipped=*/nullptr, error)) {
     return false;
   }
   result->validation_loads.insert(result->validation_loads.end(), kept.begin(), kept.end());

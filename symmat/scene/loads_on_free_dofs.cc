@@ -16,12 +16,12 @@ bool DiscretizeLoadsOnFreeDofs(const StaticSetup& setup, const std::vector<std::
   const Eigen::MatrixXd on_free = RestrictRows(setup.dofs(), all);
   std::vector<Eigen::Index> columns;
   kept->clear();
-  skipped->clear();
+  if (skipped != nullptr) skipped->clear();
   for (Eigen::Index j = 0; j < all.cols(); ++j) {
     if (on_free.col(j).squaredNorm() > 0) {
       columns.push_back(j);
       kept->push_back(names[j]);
-    } else {
+    } else if (skipped != nullptr) {
       skipped->push_back(names[j]);
     }
   }

@@ -244,12 +244,15 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
   int used = 0;
   for (bool first_run = true;; first_run = false) {
     bool exceeded = false;
+    const auto measure = [&](const Eigen::VectorXd& s, std::string* measure_error) {
+      if (!left_out->Measure(**energy, s, measure_error)) return false;
+      exceeded = left_out->ratio() > max_ratio;
+      return true;
+    };
     std::string check_error;
     const auto check = [&](const IterationState& it) {
       if (!watch || it.iteration % interval != 0) return true;
-      if (!left_out->Measure(**energy, it.x, &check_error)) return false;
-      exceeded = left_out->ratio() > max_ratio;
-      return !exceeded;
+      return measure(it.x, &check_error) && !exceeded;
     };
     const double seconds_left = SecondsLeft(options, opt_start);
     const SolverSummary run =
@@ -266,10 +269,7 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
     }
     used += run.iterations;
     if (!watch) return true;
-    if (!exceeded) {
-      if (!left_out->Measure(**energy, result->s, error)) return false;
-      exceeded = left_out->ratio() > max_ratio;
-    }
+    if (!exceeded && !measure(result->s, error)) return false;
     const bool time_left = TimeLeft(options, opt_start);
     if (!exceeded || !run.success || used >= options.max_iterations || !time_left) return true;
     const double ratio = left_out->ratio();
