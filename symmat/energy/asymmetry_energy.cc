@@ -68,10 +68,24 @@ void AsymmetryEnergy::SetGuardLoads(const Eigen::MatrixXd& guards, double weight
   reference_ = 0;  // Initialize() again
 }
 
+void AsymmetryEnergy::SetForces(const Eigen::MatrixXd& forces, const Eigen::VectorXd& weights) {
+  CHECK_EQ(forces.rows(), F_.rows());
+  CHECK_EQ(forces.cols(), weights.size());
+  const Eigen::MatrixXd guards = F_.rightCols(F_.cols() - num_forces_);
+  F_.resize(Eigen::NoChange, forces.cols() + guards.cols());
+  F_ << forces, guards;
+  num_forces_ = forces.cols();
+  weights_ = weights;
+  reference_ = 0;  // Initialize() again
+}
+
 bool AsymmetryEnergy::Initialize(std::string* error) {
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(num_tets());
   assembler_->Assemble(ones, &K_);
-  if (!cholesky_.Analyze(K_, error)) return false;
+  if (!analyzed_) {
+    if (!cholesky_.Analyze(K_, error)) return false;
+    analyzed_ = true;
+  }
   if (!SolveDisplacements(ones, error)) return false;
   reference_ = UnnormalizedValue();
   guard_reference_ = GuardAsymmetries();

@@ -34,7 +34,8 @@ class AsymmetryEnergy {
                   const Eigen::SparseMatrix<double>& S_free, const Eigen::VectorXd& row_weights,
                   const Eigen::MatrixXd& forces, const Eigen::VectorXd& weights);
 
-  // Optional, before Initialize(): guard loads (num_free by L), none of which may get more
+  // Optional, before Initialize() (or after it, then Initialize() again): guard loads
+  // (num_free by L, replacing any earlier ones), none of which may get more
   // asymmetric than at s = 1. Evaluate() then adds the hinge penalty
   //
   //   w_g P(s),   P(s) = (1/L) sum_j max(0, A_j(s) / A_j(1) - 1)^2,   A_j = |W^{1/2} S u_j|^2,
@@ -45,7 +46,11 @@ class AsymmetryEnergy {
   // (EvaluateResiduals) leaves them out.
   void SetGuardLoads(const Eigen::MatrixXd& guards, double weight);
 
-  // Must succeed once before Evaluate(): symbolic analysis and F(1).
+  // Replaces the training forces (num_free by N') and their weights, keeping any guard loads;
+  // Initialize() again before Evaluate() (the symbolic analysis of K is kept).
+  void SetForces(const Eigen::MatrixXd& forces, const Eigen::VectorXd& weights);
+
+  // Must succeed once before Evaluate(): symbolic analysis (the first time only) and F(1).
   bool Initialize(std::string* error);
 
   // value = F(s) / F(1) (+ w_g P(s) with guard loads); gradient (if not null) = its derivative,
@@ -104,6 +109,7 @@ class AsymmetryEnergy {
   AdjointGather gather_;
   Eigen::SparseMatrix<double> K_;
   SparseCholesky cholesky_;
+  bool analyzed_ = false;       // cholesky_ holds the symbolic analysis of K's pattern
   Eigen::VectorXd factored_s_;  // the s of K_ and of cholesky_'s factor
   Eigen::MatrixXd U_;           // num_free by (forces + guards): K(s)^{-1} F
   Eigen::MatrixXd Ut_, SUt_;    // U_^T and (S U_)^T: row i holds force i's dofs / S rows

@@ -5,4 +5,5 @@ target_sources(symmat PRIVATE
   loads_on_free_dofs.cc
   point_constraints.cc
   scene_config.cc
-  static_setup.cc)
+  static_setup.cc
+  static_solver.cc)

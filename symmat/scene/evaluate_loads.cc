@@ -6,9 +6,17 @@ namespace symmat {
 
 bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
                    std::vector<LoadEvaluation>* evaluations, std::string* error) {
+  StaticSolver solver(setup);
+  return EvaluateLoads(&solver, s, loads, evaluations, error);
+}
+
+bool EvaluateLoads(StaticSolver* solver, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
+                   std::vector<LoadEvaluation>* evaluations, std::string* error) {
+  const StaticSetup& setup = solver->setup();
   Eigen::MatrixXd U;
-  if (!setup.Solve(s, loads, &U, error)) return false;
+  if (!solver->Solve(s, loads, &U, error)) return false;
   evaluations->resize(loads.cols());
+#pragma omp parallel for schedule(static)
   for (int j = 0; j < loads.cols(); ++j) {
     LoadEvaluation& e = (*evaluations)[j];
     e.displacement = U.col(j);

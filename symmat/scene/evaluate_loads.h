@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "symmat/scene/static_setup.h"
+#include "symmat/scene/static_solver.h"
 #include "symmat/symmetry/asymmetry_metrics.h"
 #include "symmat/symmetry/load_resultant.h"
 
@@ -24,6 +25,10 @@ struct LoadEvaluation {
 
 // s: #T stiffness scales; loads: 3 #V by L nodal forces. One factorization, one block solve.
 bool EvaluateLoads(const StaticSetup& setup, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
+                   std::vector<LoadEvaluation>* evaluations, std::string* error);
+
+// The same with solver's analysis of K, for measuring the same loads at several s.
+bool EvaluateLoads(StaticSolver* solver, const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
                    std::vector<LoadEvaluation>* evaluations, std::string* error);
 
 // The forces of `loads` (3 #V by L) that act: those on free nodes (a fixed node's goes into its

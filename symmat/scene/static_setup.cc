@@ -9,6 +9,7 @@
 
 #include "symmat/fem/nodal_weights.h"
 #include "symmat/fem/sparse_cholesky.h"
+#include "symmat/scene/static_solver.h"
 
 namespace symmat {
 namespace {
@@ -176,8 +177,8 @@ std::unique_ptr<StaticSetup> StaticSetup::Create(const TetMesh& mesh, const Symm
   setup->mesh_size_contrast_ = MeasureMeshSizeContrast(mesh, *setup->locator_, group);
   if (setup->mesh_size_contrast_.percentile95 > kLargeMeshSizeContrast && warnings != nullptr) {
     std::ostringstream msg;
-    msg << std::fixed << std::setprecision(1)
-        << "element sizes differ by up to " << setup->mesh_size_contrast_.percentile95
+    msg << std::fixed << std::setprecision(1) << "element sizes differ by up to "
+        << setup->mesh_size_contrast_.percentile95
         << "x between places the symmetry maps onto each other (95th percentile; largest "
         << setup->mesh_size_contrast_.max << "x, at node " << setup->mesh_size_contrast_.max_node
         << "): the stiffness scales gain less the larger this is, and cannot make the answer "
@@ -240,16 +241,8 @@ Eigen::VectorXd StaticSetup::FreeDofVolumes() const {
 
 bool StaticSetup::Solve(const Eigen::VectorXd& s, const Eigen::MatrixXd& loads,
                         Eigen::MatrixXd* displacements, std::string* error) const {
-  Eigen::SparseMatrix<double> K;
-  assembler_->Assemble(s, &K);
-  SparseCholesky cholesky;
-  Eigen::MatrixXd u_free;
-  if (!cholesky.Analyze(K, error) || !cholesky.Factorize(K, error) ||
-      !cholesky.Solve(RestrictRows(dofs(), loads), &u_free, error)) {
-    return false;
-  }
-  *displacements = ExpandRows(dofs(), u_free);
-  return true;
+  StaticSolver solver(*this);
+  return solver.Solve(s, loads, displacements, error);
 }
 
 }  // namespace symmat

@@ -209,8 +209,6 @@ void AppendRun(const SolverSummary& second, const std::string& label, SolverSumm
   first->message = label + second.message;
 }
 
-using EnergyMaker = std::function<std::unique_ptr<AsymmetryEnergy>()>;
-
 // What is left of options.max_seconds since opt_start, for BoundedLbfgsOptions::max_seconds:
 // 0 (no limit) without a budget, and never 0 or below with one, so that a run that starts out of
 // time stops after its first iteration.
@@ -229,11 +227,10 @@ bool TimeLeft(const StiffnessOptimizationOptions& options,
 // directions compression left out (left_out_directions.h): a run stops at a check
 // (every compression_check_interval iterations) that finds them above compression_check_ratio of
 // the kept forces' asymmetry, or ends on its own and is checked at its result. Then the leading
-// ones join result->training, *energy is made again by make_energy, and the run goes on from
-// its iterate; *summary gets the runs, appended.
-bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<AsymmetryEnergy>* energy,
-                        LeftOutDirections* left_out, const Regularizer& regularizer,
-                        const StiffnessOptimizationOptions& options,
+// ones join result->training and *energy's forces, and the run goes on from its iterate;
+// *summary gets the runs, appended.
+bool RunWatchingLeftOut(AsymmetryEnergy* energy, LeftOutDirections* left_out,
+                        const Regularizer& regularizer, const StiffnessOptimizationOptions& options,
                         const Eigen::VectorXd& preconditioner,
                         std::chrono::steady_clock::time_point opt_start, int first_iteration,
                         StiffnessOptimizationResult* result, SolverSummary* summary,
@@ -245,7 +242,7 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
   for (bool first_run = true;; first_run = false) {
     bool exceeded = false;
     const auto measure = [&](const Eigen::VectorXd& s, std::string* measure_error) {
-      if (!left_out->Measure(**energy, s, measure_error)) return false;
+      if (!left_out->Measure(*energy, s, measure_error)) return false;
       exceeded = left_out->ratio() > max_ratio;
       return true;
     };
@@ -256,7 +253,7 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
     };
     const double seconds_left = SecondsLeft(options, opt_start);
     const SolverSummary run =
-        RunLbfgsb(**energy, regularizer, options, preconditioner, opt_start, first_iteration + used,
+        RunLbfgsb(*energy, regularizer, options, preconditioner, opt_start, first_iteration + used,
                   options.max_iterations - used, seconds_left, check, &result->s);
     if (!check_error.empty()) {
       *error = "measuring the directions compression left out: " + check_error;
@@ -284,9 +281,8 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
                    first_iteration + used, ratio, moved,
                    static_cast<int>(result->training.F.cols()));
     }
-    energy->reset();  // one factorization in memory at a time
-    *energy = make_energy();
-    if (!(*energy)->Initialize(error)) return false;
+    energy->SetForces(result->training.F, result->training.weights);
+    if (!energy->Initialize(error)) return false;
   }
 }
 
@@ -296,15 +292,14 @@ bool RunWatchingLeftOut(const EnergyMaker& make_energy, std::unique_ptr<Asymmetr
 // guarded objective from the better start of the two: that result, or s = 1 when the hinge
 // makes it worse than s = 1 (a short first run can leave a guard load several times as
 // asymmetric).
-bool ContinueWithGuards(const EnergyMaker& make_guarded, std::unique_ptr<AsymmetryEnergy>* guarded,
-                        LeftOutDirections* left_out, const Regularizer& regularizer,
-                        const StiffnessOptimizationOptions& options,
+bool ContinueWithGuards(AsymmetryEnergy* guarded, LeftOutDirections* left_out,
+                        const Regularizer& regularizer, const StiffnessOptimizationOptions& options,
                         const Eigen::VectorXd& preconditioner,
                         std::chrono::steady_clock::time_point opt_start,
                         StiffnessOptimizationResult* result, std::string* error) {
   double value;
-  if (!(*guarded)->Evaluate(result->s, &value, nullptr, error)) return false;
-  const double worst_ratio = (*guarded)->last_guard_ratios().maxCoeff();
+  if (!guarded->Evaluate(result->s, &value, nullptr, error)) return false;
+  const double worst_ratio = guarded->last_guard_ratios().maxCoeff();
   const bool time_left = TimeLeft(options, opt_start);
   if (!result->summary.success || !time_left || !(worst_ratio > 1.0)) return true;
   result->guards_activated = true;
@@ -318,8 +313,8 @@ bool ContinueWithGuards(const EnergyMaker& make_guarded, std::unique_ptr<Asymmet
                  worst_ratio, result->guards_restarted ? "s = 1" : "the unguarded result");
   }
   SolverSummary guarded_runs;
-  if (!RunWatchingLeftOut(make_guarded, guarded, left_out, regularizer, options, preconditioner,
-                          opt_start, result->summary.iterations, result, &guarded_runs, error))
+  if (!RunWatchingLeftOut(guarded, left_out, regularizer, options, preconditioner, opt_start,
+                          result->summary.iterations, result, &guarded_runs, error))
     return false;
   AppendRun(guarded_runs, "with the guards on: ", &result->summary);
   return true;
@@ -401,18 +396,15 @@ bool OptimizeStiffness(const StaticSetup& setup, const StiffnessOptimizationOpti
       preconditioner = diagonal + options.weight_reg * regularizer.HessianDiagonal() +
                        Eigen::VectorXd::Constant(num_tets, 1e-3 * diagonal.mean());
     }
-    const bool guards_now = guards.cols() > 0 && !guards_later;
-    if (!RunWatchingLeftOut([&] { return make_energy(guards_now); }, &energy, &left_out,
-                            regularizer, options, preconditioner, opt_start, 0, result,
-                            &result->summary, error))
+    if (!RunWatchingLeftOut(energy.get(), &left_out, regularizer, options, preconditioner,
+                            opt_start, 0, result, &result->summary, error))
       return false;
     if (guards_later) {
-      // One factorization in memory at a time: the unguarded energy goes first.
-      energy.reset();
-      energy = make_energy(true);
+      // The guards join the unguarded energy, which keeps its analysis of K.
+      energy->SetGuardLoads(guards, options.guard_weight);
       if (!energy->Initialize(error)) return false;
-      if (!ContinueWithGuards([&] { return make_energy(true); }, &energy, &left_out, regularizer,
-                              options, preconditioner, opt_start, result, error))
+      if (!ContinueWithGuards(energy.get(), &left_out, regularizer, options, preconditioner,
+                              opt_start, result, error))
         return false;
     }
   }

@@ -24,8 +24,9 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
     return false;
   }
   if (options.num_validation_loads > 500) {
-    *error = "safeguard: at most 500 validation loads of each kind (their seeds 501... stay below "
-             "the held-out 1001...)";
+    *error =
+        "safeguard: at most 500 validation loads of each kind (their seeds 501... stay below "
+        "the held-out 1001...)";
     return false;
   }
   for (const std::string& kind : options.kinds)
@@ -38,12 +39,14 @@ bool ApplyStiffnessSafeguard(const StaticSetup& setup, const StiffnessSafeguardO
     return false;
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(s->size());
   std::vector<LoadEvaluation> start, stepped;
-  if (!EvaluateLoads(setup, ones, loads, &start, error)) return false;
+  StaticSolver solver(setup);  // one analysis of K for all the steps
+  if (!EvaluateLoads(&solver, ones, loads, &start, error)) return false;
   const Eigen::VectorXd optimized = *s;
   for (int k = options.steps; k >= 1; --k) {
     const double t = static_cast<double>(k) / options.steps;
-    const Eigen::VectorXd candidate = k == options.steps ? optimized : ones + t * (optimized - ones);
-    if (!EvaluateLoads(setup, candidate, loads, &stepped, error)) return false;
+    const Eigen::VectorXd candidate =
+        k == options.steps ? optimized : ones + t * (optimized - ones);
+    if (!EvaluateLoads(&solver, candidate, loads, &stepped, error)) return false;
     double worst = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < start.size(); ++j) {
       double load_worst = std::numeric_limits<double>::infinity();

@@ -240,12 +240,17 @@ bool DiscretizeNamedLoads(const std::vector<std::string>& names, const TetMesh& 
                           const SymmetryGroup& group, const Eigen::VectorXd& nodal_volumes,
                           const Eigen::VectorXd& boundary_areas, LoadIntegration integration,
                           Eigen::MatrixXd* loads, std::string* error) {
-  loads->resize(3 * mesh.num_nodes(), static_cast<Eigen::Index>(names.size()));
+  std::vector<SymmetricLoad> parsed(names.size());
   for (size_t j = 0; j < names.size(); ++j) {
-    SymmetricLoad load;
-    if (!MakeSymmetricLoad(names[j], mesh, group, &load, error)) return false;
-    loads->col(static_cast<Eigen::Index>(j)) =
-        DiscretizeLoad(mesh, load, nodal_volumes, boundary_areas, integration);
+    if (!MakeSymmetricLoad(names[j], mesh, group, &parsed[j], error)) return false;
+  }
+  // One load per thread: the densities are functions of the position alone (a random field's
+  // cosines make it 5 ms a load at 3k nodes, and the safeguard discretizes 120).
+  const int num_loads = static_cast<int>(names.size());
+  loads->resize(3 * mesh.num_nodes(), num_loads);
+#pragma omp parallel for schedule(dynamic)
+  for (int j = 0; j < num_loads; ++j) {
+    loads->col(j) = DiscretizeLoad(mesh, parsed[j], nodal_volumes, boundary_areas, integration);
   }
   return true;
 }

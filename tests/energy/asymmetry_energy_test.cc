@@ -312,5 +312,38 @@ TEST(AsymmetryEnergy, GradientWithGuardsMatchesCentralDifferences) {
   EXPECT_GT(active, 0);
 }
 
+// What the optimizer does when it moves left-out directions into training and when it turns
+// the guards on: the same energy object, its forces or guards replaced, Initialize() again on
+// its analysis of K; it must then be, to the last bit, an energy made with them from the start.
+TEST(AsymmetryEnergy, ForcesAndGuardsReplacedAfterInitializeGiveTheEnergyMadeWithThem) {
+  GuardedScene g;
+  const int n = g.scene.num_tets();
+  const AsymmetryOperator& op = g.scene.setup->volume_operator();
+  const Eigen::MatrixXd forces = g.scene.training.F.leftCols(4);
+  const Eigen::VectorXd weights = g.scene.training.weights.head(4);
+  AsymmetryEnergy fresh(g.scene.mesh, &g.scene.setup->assembler(), g.scene.S_free, op.row_weights,
+                        forces, weights);
+  fresh.SetGuardLoads(g.guards, g.weight);
+  std::string error;
+  ASSERT_TRUE(fresh.Initialize(&error)) << error;
+
+  // The unguarded scene energy, evaluated once, then given the guards and the four forces.
+  AsymmetryEnergy& reused = *g.scene.energy;
+  const Eigen::VectorXd s = RandomInterior(n, 91, 0.05, 1.0);
+  Value(&reused, s);
+  reused.SetGuardLoads(g.guards, g.weight);
+  reused.SetForces(forces, weights);
+  ASSERT_TRUE(reused.Initialize(&error)) << error;
+  EXPECT_EQ(reused.reference_value(), fresh.reference_value());
+  double v_reused = 0, v_fresh = 0;
+  Eigen::VectorXd g_reused, g_fresh;
+  ASSERT_TRUE(reused.Evaluate(s, &v_reused, &g_reused, &error)) << error;
+  ASSERT_TRUE(fresh.Evaluate(s, &v_fresh, &g_fresh, &error)) << error;
+  EXPECT_EQ(v_reused, v_fresh);
+  EXPECT_EQ(g_reused, g_fresh);
+  EXPECT_EQ(reused.last_guard_ratios(), fresh.last_guard_ratios());
+  EXPECT_GT(reused.last_guard_penalty(), 0);  // the guards count in both
+}
+
 }  // namespace
 }  // namespace symmat
