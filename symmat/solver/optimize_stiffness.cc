@@ -247,10 +247,12 @@ bool RunWatchingLeftOut(AsymmetryEnergy* energy, LeftOutDirections* left_out,
       return true;
     };
     std::string check_error;
-    const auto check = [&](const IterationState& it) {
-      if (!watch || it.iteration % interval != 0) return true;
-      return measure(it.x, &check_error) && !exceeded;
-    };
+    std::function<bool(const IterationState&)> check;  // none without the watch
+    if (watch) {
+      check = [&](const IterationState& it) {
+        return it.iteration % interval != 0 || (measure(it.x, &check_error) && !exceeded);
+      };
+    }
     const double seconds_left = SecondsLeft(options, opt_start);
     const SolverSummary run =
         RunLbfgsb(*energy, regularizer, options, preconditioner, opt_start, first_iteration + used,
