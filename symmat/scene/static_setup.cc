@@ -8,7 +8,6 @@
 #include <Eigen/Eigenvalues>
 
 #include "symmat/fem/nodal_weights.h"
-#include "symmat/fem/sparse_cholesky.h"
 #include "symmat/scene/static_solver.h"
 
 namespace symmat {
