@@ -27,9 +27,9 @@ Eigen::VectorXd Asymmetries(const AsymmetryOperator& op, const Eigen::MatrixXd& 
 
 struct TrainingGroup {
   std::string name;
-  Eigen::MatrixXd F;        // free dofs by forces
-  Eigen::VectorXd weights;  // relative weights within the group; empty: as by_asymmetry says
-  double share;             // the group's share of F(1)
+  Eigen::MatrixXd F;          // free dofs by forces
+  Eigen::VectorXd weights;    // relative weights within the group; empty: as by_asymmetry says
+  double share;               // the group's share of F(1)
   bool by_asymmetry = false;  // empty weights: 1 / A_i(1) if true, else 1 / |u_i(1)|^2
 };
 

@@ -17,10 +17,10 @@
 namespace symmat {
 
 struct MeshSizeContrast {
-  double median = 1;       // over all (node, group element) pairs
+  double median = 1;  // over all (node, group element) pairs
   double percentile95 = 1;
   double max = 1;
-  int max_node = -1;       // the node of the largest contrast (-1: no pair)
+  int max_node = -1;  // the node of the largest contrast (-1: no pair)
 };
 
 // Nodes that no tet uses are skipped.

@@ -58,8 +58,8 @@ TEST(ReadMesh, ReadsTheSceneMeshTetgenWrote) {
   TetMesh mesh;
   std::vector<std::string> notes;
   std::string error;
-  ASSERT_TRUE(ReadMesh(std::string(SYMMAT_SCENES_DIR) + "/dumbbell_tetgen_4k.node", &mesh, &notes,
-                       &error))
+  ASSERT_TRUE(
+      ReadMesh(std::string(SYMMAT_SCENES_DIR) + "/dumbbell_tetgen_4k.node", &mesh, &notes, &error))
       << error;
   EXPECT_EQ(mesh.num_nodes(), 1348);
   EXPECT_EQ(mesh.num_tets(), 4313);

@@ -40,8 +40,7 @@ TEST(EvaluateLoadsAndBalanced, AnswersTheLoadsAndTheirBalancedActingForcesInOneS
   std::vector<LoadEvaluation> plain, of_balanced, together, together_balanced;
   ASSERT_TRUE(EvaluateLoads(*setup, s, loads, &plain, &error)) << error;
   ASSERT_TRUE(EvaluateLoads(*setup, s, balanced, &of_balanced, &error)) << error;
-  ASSERT_TRUE(
-      EvaluateLoadsAndBalanced(*setup, s, loads, &together, &together_balanced, &error))
+  ASSERT_TRUE(EvaluateLoadsAndBalanced(*setup, s, loads, &together, &together_balanced, &error))
       << error;
   ASSERT_EQ(together.size(), 2u);
   ASSERT_EQ(together_balanced.size(), 2u);

@@ -1,7 +1,7 @@
 #include "symmat/scene/static_solver.h"
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "symmat/fem/dof_map.h"
 #include "tests/scene/cuboid_scene.h"

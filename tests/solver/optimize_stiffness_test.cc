@@ -157,14 +157,12 @@ TEST(OptimizeStiffness, MovesTheDirectionsCompressionLeftOutBackWhenTheyGrow) {
             watched.compression.num_after + watched.compression.num_promoted);
   // One budget for the runs, whose histories follow one another.
   EXPECT_LE(watched.summary.iterations, options.max_iterations);
-  EXPECT_NE(watched.summary.message.find("left out"), std::string::npos)
-      << watched.summary.message;
+  EXPECT_NE(watched.summary.message.find("left out"), std::string::npos) << watched.summary.message;
   ExpectWithinBounds(watched.s, options);
   // The reported ratio is the true one: the whole set's asymmetry is the kept set's times
   // 1 + ratio at the result.
   const WholeAndKept sets = AsymmetryOfTheSets(c, options, watched);
-  EXPECT_NEAR(sets.whole, sets.kept * (1 + watched.compression.left_out_ratio),
-              1e-9 * sets.whole);
+  EXPECT_NEAR(sets.whole, sets.kept * (1 + watched.compression.left_out_ratio), 1e-9 * sets.whole);
 
   // Unwatched, the same compression leaves the directions out for good, and they end up
   // carrying more than the watch allows.
@@ -552,8 +550,8 @@ TEST(OptimizeStiffness, WeightsKnownLoadsByTheirResponseOrByTheirOwnAsymmetry) {
                                    c.setup->load_integration(), &known, &error))
       << error;
   std::vector<LoadEvaluation> at_one;  // the training operator is the volume one by default
-  ASSERT_TRUE(EvaluateLoads(*c.setup, Eigen::VectorXd::Ones(c.mesh.num_tets()), known, &at_one,
-                            &error));
+  ASSERT_TRUE(
+      EvaluateLoads(*c.setup, Eigen::VectorXd::Ones(c.mesh.num_tets()), known, &at_one, &error));
   StiffnessOptimizationOptions options = FastOptions(1);
   options.num_probe_loads = 0;
   options.force_compression = 0;  // keep the training forces as they are
@@ -575,9 +573,9 @@ TEST(OptimizeStiffness, WeightsKnownLoadsByTheirResponseOrByTheirOwnAsymmetry) {
         << j;
   }
   // The loads start unequally asymmetric, so the two weightings differ.
-  EXPECT_GT(std::abs(std::log(w_asymmetry[1] / w_asymmetry[0]) -
-                     std::log(w_response[1] / w_response[0])),
-            0.1);
+  EXPECT_GT(
+      std::abs(std::log(w_asymmetry[1] / w_asymmetry[0]) - std::log(w_response[1] / w_response[0])),
+      0.1);
   // The modes keep their weights either way.
   EXPECT_EQ(by_response.training.weights.head(10), by_asymmetry.training.weights.head(10));
 }

@@ -115,8 +115,8 @@ TEST(StiffnessSafeguard, KeepsScalesThatLeaveASymmetricMeshSymmetric) {
   std::vector<FixedRegion> regions;
   std::string error;
   ASSERT_TRUE(ParseFixedRegions("slab:0,0,0:1,0,0:0.3", &regions, &error)) << error;
-  const auto setup = StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr,
-                                         &error);
+  const auto setup =
+      StaticSetup::Create(mesh, mirror, regions, MaterialParameters(), nullptr, &error);
   ASSERT_TRUE(setup) << error;
   Eigen::VectorXd s(mesh.num_tets());
   for (int t = 0; t < mesh.num_tets(); ++t) {

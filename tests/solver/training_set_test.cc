@@ -96,8 +96,8 @@ TEST(BuildTrainingSet, CompressesToTheDirectionsThatCarryTheEnergy) {
 
 TEST(BuildTrainingSet, TrainsTheSmoothProbesOnSeedsNoTableUses) {
   const std::vector<std::string> names = SmoothProbeLoadNames(2);
-  EXPECT_EQ(names, (std::vector<std::string>{"random:2001", "random:2002", "field:2001",
-                                             "field:2002"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"random:2001", "random:2002", "field:2001", "field:2002"}));
   const CuboidScene scene;
   ASSERT_TRUE(scene.setup);
   StiffnessOptimizationOptions options;

@@ -20,8 +20,9 @@ TEST(MeshSizeContrast, IsOneOnAMeshThatIsSymmetricByConstruction) {
                                      Reflection(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()));
   EXPECT_NEAR(c.median, 1.0, 1e-9);
   EXPECT_NEAR(c.max, 1.0, 1e-9);
-  const MeshSizeContrast r = Measure(testing::RotatedQuadrantBox(),
-                                     CyclicRotation(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4));
+  const MeshSizeContrast r =
+      Measure(testing::RotatedQuadrantBox(),
+              CyclicRotation(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4));
   EXPECT_NEAR(r.max, 1.0, 1e-9);
 }
 
