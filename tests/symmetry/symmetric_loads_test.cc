@@ -261,6 +261,33 @@ TEST(DiscretizeNamedLoads, GivesOneDiscretizedColumnPerNameAndNamesTheFirstBadOn
   EXPECT_TRUE(HasText(error, "spin")) << error;
 }
 
+// The loads are discretized one per thread: each column must be what that name gives alone.
+TEST(DiscretizeNamedLoads, GivesEachColumnAsThatLoadAloneWhateverThreadMadeIt) {
+  const TetMesh mesh = testing::MirroredHalfBox();
+  const Reflection mirror({0, 0, 0}, {1, 0, 0});
+  const Eigen::VectorXd volumes = NodalVolumes(mesh);
+  const Eigen::VectorXd areas = BoundaryNodeAreas(mesh, ExtractBoundarySurface(mesh).F);
+  const std::vector<std::string> names = {"field:1",   "random:2", "surface:3", "bump:4",
+                                          "tip:5",     "band:6",   "outward",   "field:7",
+                                          "down_ends", "random:8", "field:9",   "gravity"};
+  for (LoadIntegration integration : {LoadIntegration::kNodal, LoadIntegration::kConsistent}) {
+    Eigen::MatrixXd together;
+    std::string error;
+    ASSERT_TRUE(
+        DiscretizeNamedLoads(names, mesh, mirror, volumes, areas, integration, &together, &error))
+        << error;
+    ASSERT_EQ(together.cols(), static_cast<Eigen::Index>(names.size()));
+    for (size_t j = 0; j < names.size(); ++j) {
+      Eigen::MatrixXd alone;
+      ASSERT_TRUE(DiscretizeNamedLoads({names[j]}, mesh, mirror, volumes, areas, integration,
+                                       &alone, &error))
+          << error;
+      EXPECT_EQ(together.col(static_cast<Eigen::Index>(j)), alone.col(0)) << names[j];
+      EXPECT_GT(alone.norm(), 0) << names[j];
+    }
+  }
+}
+
 TEST(IntegrateBodyForce, IsExactForALinearDensity) {
   // Box [-1, 1] x [-0.5, 0.5]^2 and b(x) = (1 + 2x - y, 3z, 0.5): the nodal forces sum to the
   // integral of b, and sum x_n f_n to the integral of x b (sum_n x_n N_n = x for linear tets).
