@@ -16,8 +16,8 @@ namespace symmat {
 
 // Discretizes the loads `names` (DiscretizeNamedLoads, with `integration`) on the setup's mesh
 // and keeps those that load at least one free dof: *forces (3 #V by the kept loads), their names
-// in *kept and the others in *skipped (if not null), both in the order of `names`. False with *error naming
-// the load for a name that is not a symmetric load of the setup's group.
+// in *kept and the others in *skipped (if not null), both in the order of `names`. False with
+// *error naming the load for a name that is not a symmetric load of the setup's group.
 bool DiscretizeLoadsOnFreeDofs(const StaticSetup& setup, const std::vector<std::string>& names,
                                LoadIntegration integration, Eigen::MatrixXd* forces,
                                std::vector<std::string>* kept, std::vector<std::string>* skipped,

@@ -7,10 +7,10 @@
 // responses at s = 1), sorted by eigenvalue, the columns of X V split F(1) into decreasing
 // shares; keeping the leading ones up to a share 1 - tolerance drops directions that carry
 // almost none of it. On our scenes F(1) sits in a few directions (one holds 99.6% on fan_2k):
-// at tolerance 1e-4, 90 forces become 3-41 (the shipped and benchmark scenes), each iteration's two block solves and gather shrink
-// accordingly. What is dropped at s = 1 can grow at other s, so the optimizer watches it
-// (left_out_directions.h; BUILD_NOTES.md, "Compression at 1e-4, the directions left out
-// watched").
+// at tolerance 1e-4, 90 forces become 3-41 (the shipped and benchmark scenes), and each
+// iteration's two block solves and gather shrink accordingly. What is dropped at s = 1 can grow
+// at other s, so the optimizer watches it (left_out_directions.h; BUILD_NOTES.md, "Compression
+// at 1e-4, the directions left out watched").
 #ifndef SYMMAT_SOLVER_COMPRESS_TRAINING_FORCES_H_
 #define SYMMAT_SOLVER_COMPRESS_TRAINING_FORCES_H_
 

@@ -5,10 +5,11 @@
 // `force_compression` of F(1). Those left out carry almost nothing at s = 1, but nothing in the
 // objective keeps them small as the optimizer changes the material: on a 12k-tet fan with 3 of
 // 90 directions kept, the whole set's asymmetry ended 17 times the kept one's (BUILD_NOTES.md,
-// "Choices measured"). The kept and the left-out directions are orthogonal combinations of the
-// weighted forces, so F = F_kept + F_left_out at every s, and one block solve at an iterate
-// measures what the optimizer does not see. When that exceeds a ratio of F_kept, the directions
-// that carry it at that s (the leading eigenvectors of their Gram matrix) join the training set.
+// "Compression at 1e-4, the directions left out watched"). The kept and the left-out directions
+// are orthogonal combinations of the weighted forces, so F = F_kept + F_left_out at every s, and
+// one block solve at an iterate measures what the optimizer does not see. When that exceeds a
+// ratio of F_kept, the directions that carry it at that s (the leading eigenvectors of their Gram
+// matrix) join the training set.
 #ifndef SYMMAT_SOLVER_LEFT_OUT_DIRECTIONS_H_
 #define SYMMAT_SOLVER_LEFT_OUT_DIRECTIONS_H_
 
