@@ -57,6 +57,7 @@ COMMITTED=(
   "tripod_graded_6k   tripod_graded    0.05"
   "arch_graded_4k     arch_graded      0.06"
   "impeller7_graded_6k impeller7_graded 0.11"
+  "dome5_graded_6k    dome5_graded     0.08"
 )
 
 # committed TetGen meshes: output name, .geo script (surface only), surface mesh size h,

@@ -7,7 +7,7 @@ STATIC_SCENES=(cuboid_1k cuboid_5k cuboid_graded_5k cross_2k cross_6k fan_2k fan
                star7_tilted_4k bracket_oblique_2k star2_graded_3k star8_graded_7k cuboid_bridge_5k
                dumbbell_tetgen_4k wheel3_graded_3k prop4_pitched_4k star12_graded_6k cuboid_graded10_4k
                plate_d2_5k flange6_5k character_5k rotor9_ball_5k yoke_refined_6k star24_graded_12k
-               fan_radial_6k tripod_graded_6k arch_graded_4k impeller7_graded_6k)
+               fan_radial_6k tripod_graded_6k arch_graded_4k impeller7_graded_6k dome5_graded_6k)
 
 # The load families: one mesh of each shape of the static table (not the hard case
 # cuboid_graded10_4k, measured on its own in BUILD_NOTES.md).
@@ -15,7 +15,7 @@ FAMILY_SCENES=(cuboid_5k cross_2k fan5_3k bird_2k star3_graded_2k star6_graded_4
                gear5_dihedral_5k bracket_graded_3k star7_tilted_4k bracket_oblique_2k star2_graded_3k
                star8_graded_7k dumbbell_tetgen_4k wheel3_graded_3k prop4_pitched_4k star12_graded_6k
                plate_d2_5k flange6_5k character_5k rotor9_ball_5k yoke_refined_6k star24_graded_12k
-               fan_radial_6k tripod_graded_6k arch_graded_4k impeller7_graded_6k)
+               fan_radial_6k tripod_graded_6k arch_graded_4k impeller7_graded_6k dome5_graded_6k)
 
 # The mass table (acceptance_table.sh --mass).
 MASS_SCENES=(cuboid_1k cuboid_graded_5k cross_2k fan_2k fan5_3k bird_2k star3_graded_2k star6_graded_4k
