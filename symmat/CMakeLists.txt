@@ -8,7 +8,8 @@ target_include_directories(symmat PUBLIC
 target_compile_options(symmat PRIVATE -Wall -Wextra)
 target_link_libraries(symmat
   PUBLIC symmat_third_party::blas_first Eigen3::Eigen Ceres::ceres glog::glog
-  PRIVATE symmat_third_party::cholmod symmat_third_party::lbfgsb OpenMP::OpenMP_CXX
+  PRIVATE symmat_third_party::cholmod symmat_third_party::lapack symmat_third_party::lbfgsb
+          OpenMP::OpenMP_CXX
           nlohmann_json::nlohmann_json Spectra::Spectra)
 
 foreach(module mesh io fem symmetry energy solver scene dynamics)

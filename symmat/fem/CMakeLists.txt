@@ -9,6 +9,7 @@ target_sources(symmat PRIVATE
   nodal_weights.cc
   sparse_cholesky.cc
   stiffness_assembler.cc
+  supernodal_factorization.cc
   supernode_tree_split.cc
   tet_geometry.cc
   two_part_cholesky.cc)

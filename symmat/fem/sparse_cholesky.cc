@@ -9,6 +9,7 @@
 
 #include "symmat/fem/supernode_tree_split.h"
 #include "symmat/internal/cholmod_support.h"
+#include "symmat/internal/supernodal_factorization.h"
 #include "symmat/internal/two_part_cholesky.h"
 
 namespace symmat {
@@ -51,6 +52,8 @@ struct SparseCholesky::Impl {
   // The factor of P K P^T, analyzed in its natural order (see Analyze()); perm is P as a list
   // (row i of the factor's matrix is row perm[i] of K), ordering the method that chose it.
   cholmod_factor* factor = nullptr;
+  // Its numeric factorization when it is supernodal (else cholmod_factorize's, simplicial).
+  internal::SupernodalFactorization supernodal;
   std::vector<int> perm;
   int ordering = -1;
   // tril(P K P^T) in compressed columns: permuted_values[k] = K's value at source[k].
@@ -175,6 +178,11 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
     return false;
   }
   CHECK_EQ(impl_->factor->ordering, CHOLMOD_NATURAL);
+  if (impl_->factor->is_super && !impl_->supernodal.Prepare(impl_->factor, &c)) {
+    *error = "allocating the factor failed: " + impl_->messages;
+    impl_->FreeFactor();
+    return false;
+  }
   impl_->n = n;
   impl_->nnz = lower.nonZeros();
   impl_->factor_nnz = static_cast<int64_t>(c.lnz);
@@ -202,20 +210,26 @@ bool SparseCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::st
   }
   cholmod_sparse PAP = ViewLower(impl_->n, impl_->permuted_outer.data(),
                                  impl_->permuted_inner.data(), impl_->permuted_values.data());
-  const int ok = cholmod_factorize(&PAP, impl_->factor, &impl_->common);
-  const cholmod_factor* L = impl_->factor;
-  if (impl_->common.status == CHOLMOD_NOT_POSDEF || (ok && L->minor < L->n)) {
-    const int column = static_cast<int>(L->minor);
+  cholmod_factor* L = impl_->factor;
+  int column = -1;  // where it broke down
+  if (L->is_super) {
+    column = impl_->supernodal.Factorize(PAP, L);
+  } else {
+    const int ok = cholmod_factorize(&PAP, L, &impl_->common);
+    if (impl_->common.status == CHOLMOD_NOT_POSDEF || (ok && L->minor < L->n)) {
+      column = static_cast<int>(L->minor);
+    } else if (!ok || impl_->common.status < CHOLMOD_OK) {
+      *error = "numeric factorization failed: " + impl_->messages;
+      return false;
+    }
+  }
+  if (column >= 0) {
     *error = "matrix is not positive definite: the factorization broke down at column " +
              std::to_string(column) + " of " + std::to_string(impl_->n) +
              " in the fill-reducing order";
     if (column < impl_->n) {
       *error += " (input row/column " + std::to_string(impl_->perm[column]) + ")";
     }
-    return false;
-  }
-  if (!ok || impl_->common.status < CHOLMOD_OK) {
-    *error = "numeric factorization failed: " + impl_->messages;
     return false;
   }
   impl_->factorized = true;

@@ -13,7 +13,10 @@
 // matrix in its natural order; Factorize() copies K's values into it (one pass over nnz(K)) and
 // Solve() permutes the right-hand sides and solutions. Handed K and P, cholmod_factorize would
 // build tril(P K P^T) by two transposes at every call (BUILD_NOTES.md, "OpenMP inside CHOLMOD",
-// for what this and CHOLMOD's serial OpenMP regions save). Only the lower triangle of K is used.
+// for what this and CHOLMOD's serial OpenMP regions save). A supernodal factor's values are
+// computed by internal::SupernodalFactorization, CHOLMOD's algorithm without its OpenMP regions
+// (the same factor to the last bit); the symbolic analysis and the solves are CHOLMOD's. Only
+// the lower triangle of K is used.
 // Where the elimination tree of that order splits below a small top set into two parts of
 // similar work (most meshes of parts with a narrow middle or several arms; a part clamped in the
 // middle falls apart into two), Analyze() hands the matrix to TwoPartCholesky instead, which

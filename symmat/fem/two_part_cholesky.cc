@@ -122,6 +122,11 @@ std::unique_ptr<TwoPartCholesky> TwoPartCholesky::Analyze(const Eigen::SparseMat
       *error = "symbolic analysis of part " + std::to_string(p) + " failed: " + own.messages;
       return nullptr;
     }
+    CHECK(own.factor->is_super);
+    if (!own.supernodal.Prepare(own.factor, &c)) {
+      *error = "allocating the factor of part " + std::to_string(p) + " failed: " + own.messages;
+      return nullptr;
+    }
     own.factor_nnz = static_cast<int64_t>(c.lnz);
     own.factor_flops = c.fl;
     // The rows of T in M_p are its last t: K_TT's entries are those of tril(M_p) there.
@@ -140,21 +145,15 @@ std::unique_ptr<TwoPartCholesky> TwoPartCholesky::Analyze(const Eigen::SparseMat
   return cholesky;
 }
 
-bool TwoPartCholesky::FactorizePart(const Eigen::SparseMatrix<double>& lower, Part* part,
-                                    int* breakdown) {
-  *breakdown = -1;
+int TwoPartCholesky::FactorizePart(const Eigen::SparseMatrix<double>& lower, Part* part) {
   const double* values = lower.valuePtr();
   for (size_t k = 0; k < part->source.size(); ++k) part->values[k] = values[part->source[k]];
   const int m = static_cast<int>(part->rows.size());
   cholmod_sparse M =
       internal::ViewLower(m, part->outer.data(), part->inner.data(), part->values.data());
-  const int ok = cholmod_factorize(&M, part->factor, &part->common);
+  const int breakdown = part->supernodal.Factorize(M, part->factor);
+  if (breakdown >= 0) return breakdown;
   const cholmod_factor& L = *part->factor;
-  if (part->common.status == CHOLMOD_NOT_POSDEF || (ok && L.minor < L.n)) {
-    *breakdown = static_cast<int>(L.minor);
-    return false;
-  }
-  if (!ok || part->common.status < CHOLMOD_OK) return false;
   // L_TT^p: the last t columns of the supernodal factor (each supernode's values column-major,
   // as many rows as the supernode has, its diagonal block first).
   const int d = part->num_own_rows;
@@ -179,18 +178,16 @@ bool TwoPartCholesky::FactorizePart(const Eigen::SparseMatrix<double>& lower, Pa
     part->top_gram.noalias() =
         part->top_factor.triangularView<Eigen::Lower>() * part->top_factor.transpose();
   }
-  return true;
+  return -1;
 }
 
 bool TwoPartCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::string* error) {
   CHECK(error != nullptr);
   factorized_ = false;
   int breakdown[2] = {-1, -1};
-  bool ok[2] = {true, true};
   ForBothParts([&](int p) {
-    ScopedMessageSink sink(&parts_[p].messages);
-    ScopedSerialOpenMp serial;
-    ok[p] = FactorizePart(lower, &parts_[p], &breakdown[p]);
+    ScopedSerialOpenMp serial;  // Eigen's products of the top block
+    breakdown[p] = FactorizePart(lower, &parts_[p]);
   });
   const int n = static_cast<int>(lower.rows());
   auto not_positive_definite = [&](int position, int row) {
@@ -203,12 +200,7 @@ bool TwoPartCholesky::Factorize(const Eigen::SparseMatrix<double>& lower, std::s
   // there were those of a positive definite matrix).
   int first = -1;
   for (int p = 0; p < 2; ++p) {
-    if (ok[p]) continue;
-    if (breakdown[p] < 0) {
-      *error =
-          "numeric factorization of part " + std::to_string(p) + " failed: " + parts_[p].messages;
-      return false;
-    }
+    if (breakdown[p] < 0) continue;
     if (first < 0 ||
         parts_[p].positions[breakdown[p]] < parts_[first].positions[breakdown[first]]) {
       first = p;

@@ -39,7 +39,9 @@ class ScopedMessageSink {
 // is active, so each gets a team of one, and the runtime decides that before it would read the
 // load average and the affinity mask (two system calls per region with dynamic teams, of which
 // a factorization opens about a thousand). The setting is this thread's (a per-task ICV in
-// libgomp) and is restored after.
+// libgomp) and is restored after. (Supernodal factors are now computed without CHOLMOD's
+// numeric factorization, SupernodalFactorization; the scope still covers the simplicial one,
+// CHOLMOD's other calls and Eigen's products on the threads of a two-part factorization.)
 class ScopedSerialOpenMp {
  public:
   ScopedSerialOpenMp();

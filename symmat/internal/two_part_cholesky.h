@@ -29,6 +29,8 @@
 
 #include <cholmod.h>
 
+#include "symmat/internal/supernodal_factorization.h"
+
 namespace symmat {
 
 class TwoPartCholesky {
@@ -64,7 +66,8 @@ class TwoPartCholesky {
     Part(const Part&) = delete;
     Part& operator=(const Part&) = delete;
     cholmod_common common;
-    cholmod_factor* factor = nullptr;
+    cholmod_factor* factor = nullptr;  // supernodal, of M_p in its natural order
+    internal::SupernodalFactorization supernodal;
     std::vector<int> rows;                  // K's rows in M_p's order: the part's, then T's
     std::vector<int> positions;             // their positions in the fill-reducing order
     int num_own_rows = 0;                   // |D_p|
@@ -82,8 +85,9 @@ class TwoPartCholesky {
   };
 
   TwoPartCholesky() = default;
-  // Factors M_p and forms L_TT^p L_TT^p^T; false with part.messages (or a breakdown position).
-  bool FactorizePart(const Eigen::SparseMatrix<double>& lower, Part* part, int* breakdown);
+  // Factors M_p and forms L_TT^p L_TT^p^T. Returns -1, or the position in M_p where M_p is not
+  // positive definite.
+  int FactorizePart(const Eigen::SparseMatrix<double>& lower, Part* part);
   // Forward solve of part p for B's columns: rhs <- L_p^{-1} [B_p; 0]; returns L_Tp y_p.
   bool ForwardSolvePart(const Eigen::MatrixXd& B, Part* part, Eigen::MatrixXd* top_update);
   // Backward solve of part p given x_T: X's rows of D_p.
