@@ -147,7 +147,7 @@ bool SparseCholesky::Analyze(const Eigen::SparseMatrix<double>& lower, std::stri
   cholmod_free_factor(&ordered, &c);
   if (!part_of_position.empty()) {
     impl_->two_parts = TwoPartCholesky::Analyze(lower, impl_->perm, part_of_position,
-                                                impl_->options.two_part_nrelax, error);
+                                                impl_->options.nrelax, error);
     if (impl_->two_parts == nullptr) return false;
     impl_->n = n;
     impl_->nnz = lower.nonZeros();

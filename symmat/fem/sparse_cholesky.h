@@ -44,7 +44,8 @@ class SparseCholesky {
     bool use_metis = true;
     // Force a supernodal factorization; false forces a simplicial one.
     bool supernodal = true;
-    // CHOLMOD's Common->nrelax: supernode sizes below which supernodes are merged.
+    // CHOLMOD's Common->nrelax: supernode sizes below which supernodes are merged (also in the
+    // two parts' factors).
     std::array<int, 3> nrelax = {16, 64, 128};
     // Where the elimination tree of the supernodal METIS factorization splits below a small top
     // set, and the split is modeled to save at least 5% of the time of a factorization and of
@@ -55,11 +56,6 @@ class SparseCholesky {
     bool two_parts = true;
     double two_part_solve_columns = 80;
     double min_flops_for_two_parts = 1e6;
-    // nrelax of the two parts' factors. Each CHOLMOD OpenMP region costs more inside the team of
-    // two (a team of one nested in it) than outside, so fewer, larger supernodes pay there:
-    // 1.0-1.2x faster factorizations on 9 scenes of 3k-13k tets than with nrelax's values
-    // (BUILD_NOTES.md, "A factorization in two parts").
-    std::array<int, 3> two_part_nrelax = {32, 128, 256};
   };
 
   SparseCholesky();
