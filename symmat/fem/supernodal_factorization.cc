@@ -94,6 +94,7 @@ int SupernodalFactorization::Factorize(const cholmod_sparse& A, cholmod_factor* 
       int last = first;  // d's rows in s's columns: first..last-1
       while (last < ndrow && Ls[pdi + last] < k2) ++last;
       const int ndrow1 = last - first, ndrow2 = ndrow - first, ndrow3 = ndrow2 - ndrow1;
+      CHECK_LE(static_cast<size_t>(ndrow1) * ndrow2, update_.size()) << "L->maxcsize too small";
       const double* Ld = Lx + px[d] + first;
       // C (ndrow2 x ndrow1) = L_d(first.., :) L_d(first..last-1, :)^T: its upper square by dsyrk
       // (lower triangle), the rows below by dgemm.
