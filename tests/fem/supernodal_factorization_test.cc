@@ -8,16 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "symmat/fem/dof_map.h"
-#include "symmat/fem/fixed_regions.h"
-#include "symmat/fem/stiffness_assembler.h"
 #include "symmat/internal/cholmod_support.h"
 #include "tests/support/test_meshes.h"
+#include "tests/support/test_stiffness.h"
 
 namespace symmat {
 namespace {
@@ -28,18 +25,7 @@ using internal::SupernodalFactorization;
 Eigen::SparseMatrix<double> BarStiffness(unsigned seed) {
   TetMesh mesh = testing::MakeBoxMesh({0, 0, 0}, {4, 1, 1}, 12, 3, 3);
   testing::JitterNodes(&mesh, 0.03, 7);
-  std::vector<FixedRegion> regions;
-  std::vector<bool> fixed;
-  std::string error;
-  CHECK(ParseFixedRegions("box:-1,-1,-1,0.05,2,2", &regions, &error)) << error;
-  CHECK(SelectFixedNodes(mesh, regions, &fixed, &error)) << error;
-  const StiffnessAssembler assembler(mesh, MakeDofMap(mesh.num_nodes(), fixed), 1e4, 0.3);
-  std::srand(seed);
-  const Eigen::VectorXd s =
-      (Eigen::VectorXd::Random(mesh.num_tets()).array() * 0.495 + 0.505).matrix();
-  Eigen::SparseMatrix<double> K;
-  assembler.Assemble(s, &K);
-  return K;
+  return testing::RandomlyScaledStiffness(mesh, "box:-1,-1,-1,0.05,2,2", seed);
 }
 
 // tril(P K P^T) for an order P (perm[i]: the row of K that is row i), in compressed columns.

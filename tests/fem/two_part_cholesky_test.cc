@@ -11,11 +11,9 @@
 #include <string>
 
 #include "symmat/fem/blas_threads.h"
-#include "symmat/fem/dof_map.h"
-#include "symmat/fem/fixed_regions.h"
 #include "symmat/fem/sparse_cholesky.h"
-#include "symmat/fem/stiffness_assembler.h"
 #include "tests/support/test_meshes.h"
+#include "tests/support/test_stiffness.h"
 
 namespace symmat {
 namespace {
@@ -25,19 +23,7 @@ namespace {
 Eigen::SparseMatrix<double> BarStiffness(const std::string& fixed, unsigned seed, int cells = 40) {
   TetMesh mesh = testing::MakeBoxMesh({0, 0, 0}, {8, 1, 1}, cells, 3, 3);
   testing::JitterNodes(&mesh, 0.03, seed);
-  std::vector<FixedRegion> regions;
-  std::vector<bool> is_fixed;
-  std::string error;
-  CHECK(ParseFixedRegions(fixed, &regions, &error)) << error;
-  CHECK(SelectFixedNodes(mesh, regions, &is_fixed, &error)) << error;
-  const DofMap dofs = MakeDofMap(mesh.num_nodes(), is_fixed);
-  const StiffnessAssembler assembler(mesh, dofs, 1e4, 0.3);
-  std::srand(seed);
-  const Eigen::VectorXd s =
-      (Eigen::VectorXd::Random(mesh.num_tets()).array() * 0.495 + 0.505).matrix();
-  Eigen::SparseMatrix<double> K;
-  assembler.Assemble(s, &K);
-  return K;
+  return testing::RandomlyScaledStiffness(mesh, fixed, seed);
 }
 
 const char kFixedAtOneEnd[] = "box:-1,-1,-1,0.05,2,2";
